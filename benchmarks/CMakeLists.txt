@@ -1,0 +1,16 @@
+# sb_add_benchmark(<name> SOURCES ... LIBS ...): a Google Benchmark program.
+function(sb_add_benchmark name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} benchmark::benchmark benchmark::benchmark_main)
+  target_compile_definitions(${name} PRIVATE SB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endfunction()
+
+foreach(module sim camera vision predict controller match)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    if(module STREQUAL "camera" AND NOT SB_WITH_OSMESA)
+      continue()
+    endif()
+    add_subdirectory(${module})
+  endif()
+endforeach()

@@ -1,0 +1,19 @@
+# One folder per module, each owning its own CMakeLists.txt.
+# sb_add_test(<name> SOURCES ... LIBS ...): a GoogleTest binary whose tests
+# are registered one by one with ctest.
+function(sb_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
+  target_compile_definitions(${name} PRIVATE SB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
+endfunction()
+
+foreach(module common sim camera vision predict controller match tools)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    if(module STREQUAL "camera" AND NOT SB_WITH_OSMESA)
+      continue()
+    endif()
+    add_subdirectory(${module})
+  endif()
+endforeach()

@@ -1,0 +1,11 @@
+add_executable(soccerbench
+  main.cc
+  cmd_sim.cc
+  cmd_render.cc
+  cmd_calibrate.cc
+  cmd_detect.cc
+  cmd_match.cc
+  cmd_scenario.cc
+  cmd_bench.cc
+)
+target_link_libraries(soccerbench PRIVATE sb::match CLI11::CLI11)
