@@ -17,3 +17,9 @@ foreach(module common sim camera vision predict controller match tools)
     add_subdirectory(${module})
   endif()
 endforeach()
+
+# The tree follows .clang-format.
+find_program(SB_CLANG_FORMAT clang-format)
+if(SB_CLANG_FORMAT)
+  add_test(NAME format COMMAND ${PROJECT_SOURCE_DIR}/tools/check_format.sh)
+endif()

@@ -1,0 +1,69 @@
+#!/usr/bin/env bash
+# soccerbench bootstrap: installs what is missing (Debian packages), configures
+# and builds incrementally, then runs the main job or the test suite.
+#
+#   tools/bootstrap.sh match [soccerbench match options]   default match, pictures in out/
+#   tools/bootstrap.sh test                                  whole test suite (what CI runs)
+#   tools/bootstrap.sh build                                 install + build only
+set -euo pipefail
+
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+what="${1:-match}"
+shift || true
+
+packages=(
+  build-essential cmake pkg-config git clang-format
+  libbox2d-dev libeigen3-dev
+  libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
+  libopencv-videoio-dev libopencv-calib3d-dev
+  libosmesa6-dev libfuzzylite-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
+  libgtest-dev libgmock-dev libbenchmark-dev parallel
+)
+
+install_missing() {
+  local missing=()
+  for p in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "bootstrap: installing ${missing[*]}" >&2
+  local sudo=""
+  [ "$(id -u)" -ne 0 ] && sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+# CI builds treat warnings as errors; local builds only warn.
+preset=release
+[ "${CI:-}" = "true" ] && preset=ci
+jobs="$(nproc 2>/dev/null || echo 2)"
+
+build() {
+  install_missing
+  if [ ! -f "build/$preset/CMakeCache.txt" ]; then
+    cmake --preset "$preset" >&2
+  fi
+  cmake --build "build/$preset" -j"$jobs" >&2
+}
+
+case "$what" in
+  build)
+    build
+    ;;
+  match)
+    build
+    mkdir -p out
+    "build/$preset/tools/soccerbench" match --home fuzzy --away proportional --mode vision \
+      --plot out/orbit.png --record out/match.avi --json "$@" | tee out/match.json
+    echo "bootstrap: wrote out/match.json, out/orbit.png, out/match.avi" >&2
+    ;;
+  test)
+    build
+    ctest --test-dir "build/$preset" -j"$jobs" --output-on-failure --timeout 600 "$@"
+    ;;
+  *)
+    echo "usage: tools/bootstrap.sh match|test|build [options]" >&2
+    exit 2
+    ;;
+esac
