@@ -1,0 +1,54 @@
+#pragma once
+// Motion controllers: robot pose + target pose (target.theta = desired heading) -> wheel
+// speeds. SI at this boundary (m, rad, m/s); the control laws inside work in the paper's
+// cm, degrees and cm/s (see subcontrollers.h).
+
+#include <memory>
+#include <string>
+
+#include "common/types.h"
+#include "controller/subcontrollers.h"
+
+namespace sb::controller {
+
+/// Physical limits the controllers respect.
+struct MotionLimits {
+  double max_wheel_speed_mps = 1.2;  ///< top ground speed of a wheel; outputs saturate here
+  double wheel_track_m = 0.065;      ///< distance between the wheels (for callers' kinematics)
+  /// Throws std::invalid_argument naming the field if a value is not finite and > 0.
+  void Validate() const;
+};
+
+/// A controller that drives a robot to a posture. Implementations are safe to call from
+/// several threads (the fuzzy one serialises its engine with a mutex).
+class MotionController {
+ public:
+  virtual ~MotionController() = default;
+  /// Wheel speeds that move `robot` towards `target` (position and heading). Throws
+  /// std::invalid_argument on a non-finite pose.
+  virtual WheelCommand Drive(const Pose2& robot, const Pose2& target) const = 0;
+  /// "proportional" or "fuzzy".
+  virtual std::string name() const = 0;
+};
+
+/// Controller by name: "proportional" (eq. 2 + final turn) or "fuzzy" (eqs. 7-16 blended by
+/// the rule base). fll_path: "" = the shipped rule base embedded at build time; otherwise a
+/// FuzzyLite Language file, or a MATLAB .fis file (by extension). Unknown name, missing or
+/// malformed file -> std::invalid_argument naming it.
+std::unique_ptr<MotionController> MakeMotionController(const std::string& name,
+                                                       const MotionLimits& limits,
+                                                       const std::string& fll_path = "");
+
+/// As above with explicit gains (default-constructed MotionGains are the paper's).
+std::unique_ptr<MotionController> MakeMotionController(const std::string& name,
+                                                       const MotionLimits& limits,
+                                                       const std::string& fll_path,
+                                                       const MotionGains& gains);
+
+/// Path of the shipped rule base in the source tree (compile definition SB_CONTROLLER_DIR).
+std::string DefaultFllPath();
+
+/// The shipped rule base's text, embedded at build time (works for installed binaries).
+const std::string& EmbeddedFll();
+
+}  // namespace sb::controller

@@ -1,0 +1,27 @@
+#pragma once
+// The baseline ("the preceding one"): eq. (2) of section 1, forward only, then a separate
+// turn to the desired heading once at the target position.
+
+#include <string>
+
+#include "controller/motion.h"
+
+namespace sb::controller {
+
+/// Proportional controller: ProportionalControl while farther than gains.arrive_radius_cm,
+/// TurnControl (eq. 16) inside it. Stateless: the phase is decided from the inputs alone.
+class ProportionalController : public MotionController {
+ public:
+  /// Validates limits and gains (std::invalid_argument).
+  ProportionalController(const MotionLimits& limits, const MotionGains& gains);
+  /// See MotionController::Drive.
+  WheelCommand Drive(const Pose2& robot, const Pose2& target) const override;
+  /// "proportional".
+  std::string name() const override { return "proportional"; }
+
+ private:
+  MotionLimits limits_;
+  MotionGains gains_;
+};
+
+}  // namespace sb::controller
