@@ -1,8 +1,153 @@
-// Placeholder: replaced by the change that implements `soccerbench render`.
+// `soccerbench render`: one camera frame of a kickoff (optionally after S
+// seconds of seeded demo play), plus ground truth and calibration points.
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "match/yaml_util.h"
+#include "sim/demo.h"
+#include "sim/sim.h"
 #include "tools/commands.h"
 
-namespace sb::tools {
+#ifdef SB_WITH_OSMESA
+#include <opencv2/imgcodecs.hpp>
 
-void AddRenderCommand(CLI::App& /*app*/, Handler* /*run*/) {}
+#include "match/camera_io.h"
+#include "sim/camera/renderer.h"
+#endif
+
+namespace sb::tools {
+namespace {
+
+struct RenderOptions {
+  std::uint64_t seed = 1;
+  std::string out;
+  double time_s = 0.0;
+  std::string truth;
+  std::string camera;
+  std::string points;
+};
+
+#ifdef SB_WITH_OSMESA
+
+std::string Fixed(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+nlohmann::json Truth(const WorldState& s, const camera::Renderer& r, const camera::Frame& f) {
+  nlohmann::json j;
+  j["tick"] = s.tick;
+  j["time_s"] = TickToSeconds(s.tick);
+  j["capture_tick"] = f.capture_tick;
+  const double rad = r.config().ball.radius_m;
+  const cv::Point2d b = r.Project({s.ball.pos.x, s.ball.pos.y, rad});
+  j["ball"] = {{"x", s.ball.pos.x},  {"y", s.ball.pos.y}, {"vx", s.ball.vel.x},
+               {"vy", s.ball.vel.y}, {"u", b.x},          {"v", b.y}};
+  j["robots"] = nlohmann::json::array();
+  for (int i = 0; i < kNumRobots; ++i) {
+    const RobotState& rs = s.robots[i];
+    const RobotId id = RobotAt(i);
+    nlohmann::json rj = {{"team", TeamName(id.team)},
+                         {"id", id.id},
+                         {"active", rs.active},
+                         {"x", rs.pose.x},
+                         {"y", rs.pose.y},
+                         {"theta", rs.pose.theta}};
+    // Pixel of the top centre (7.5 cm up), where the patches are.
+    const cv::Point2d p = r.Project({rs.pose.x, rs.pose.y, r.config().robot.size_m});
+    rj["u"] = p.x;
+    rj["v"] = p.y;
+    j["robots"].push_back(rj);
+  }
+  j["score"] = {{"yellow", s.score.yellow}, {"blue", s.score.blue}};
+  return j;
+}
+
+std::string PointsYaml(const std::vector<camera::CalibrationPoint>& pts) {
+  // Calibration targets: pixel (u, v) <-> world (x, y, z) in metres.
+  std::ostringstream o;
+  o << "# soccerbench render --points: exact pixels of field landmarks (metres, pixels)\n";
+  o << "points:\n";
+  for (const camera::CalibrationPoint& p : pts) {
+    o << "  - {u: " << Fixed(p.u, 6) << ", v: " << Fixed(p.v, 6) << ", x: " << Fixed(p.x, 6)
+      << ", y: " << Fixed(p.y, 6) << ", z: " << Fixed(p.z, 6) << "}\n";
+  }
+  return o.str();
+}
+
+int RunRender(const RenderOptions& o) {
+  if (!std::isfinite(o.time_s) || o.time_s < 0.0) {
+    throw std::invalid_argument("--time must be a non-negative number of seconds");
+  }
+  const sim::SimConfig sim_config;
+  camera::CameraConfig cam;
+  cam.field = sim_config.field;
+  cam.robot = sim_config.robot;
+  cam.ball = sim_config.ball;
+  if (!o.camera.empty()) cam = match::LoadCameraConfig(o.camera, cam);
+  if (cam.imperfections.drop_rate > 0) {
+    std::cerr << "soccerbench render: ignoring imperfections.drop_rate for a single frame\n";
+    cam.imperfections.drop_rate = 0;
+  }
+
+  sim::Sim world(sim_config, o.seed);
+  world.SetState(sim::KickoffState(sim_config, TeamColor::kYellow, true));
+  if (o.time_s > 0) {
+    sim::DemoDriver driver(sim_config, o.seed);
+    const std::int64_t ticks = std::llround(o.time_s / sim::kTickSeconds);
+    for (std::int64_t k = 0; k < ticks; ++k) world.Step(driver.Commands(world.state()));
+  }
+  const WorldState& state = world.state();
+
+  camera::Renderer renderer(cam, o.seed);
+  const camera::Frame frame = renderer.Render(state);
+  const std::string tmp = match::TempPathFor(o.out);
+  if (!cv::imwrite(tmp, frame.bgr)) {
+    std::remove(tmp.c_str());
+    throw match::ConfigError(o.out + ": cannot write the image (unknown extension or directory?)");
+  }
+  match::CommitTemp(tmp, o.out);
+  if (!o.truth.empty()) {
+    match::WriteFileAtomic(o.truth, Truth(state, renderer, frame).dump(2) + "\n");
+  }
+  if (!o.points.empty()) match::WriteFileAtomic(o.points, PointsYaml(CalibrationTargets(renderer)));
+  std::printf("wrote %s (tick %lld, %dx%d)\n", o.out.c_str(),
+              static_cast<long long>(frame.capture_tick), frame.bgr.cols, frame.bgr.rows);
+  return 0;
+}
+
+#else
+
+int RunRender(const RenderOptions&) {
+  throw std::runtime_error("render: this build has no camera (configure with -DSB_WITH_OSMESA=ON)");
+}
+
+#endif
+
+}  // namespace
+
+void AddRenderCommand(CLI::App& app, Handler* run) {
+  auto opts = std::make_shared<RenderOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "render", "Render one overhead camera frame (PNG) of a kickoff or of S seconds of demo play");
+  cmd->add_option("--seed", opts->seed, "Random seed (camera noise, demo play)")
+      ->capture_default_str();
+  cmd->add_option("--out", opts->out, "Output image (PNG)")->required();
+  cmd->add_option("--time", opts->time_s, "Seconds of seeded demo play before the frame")
+      ->capture_default_str();
+  cmd->add_option("--truth", opts->truth, "Write ground truth (poses and pixels) as JSON");
+  cmd->add_option("--camera", opts->camera, "Camera config YAML (see docs/notes/camera.md)");
+  cmd->add_option("--points", opts->points,
+                  "Write calibration targets: points: [{u, v, x, y, z}, ...] (pixels, metres)");
+  cmd->callback([opts, run] { *run = [opts] { return RunRender(*opts); }; });
+}
 
 }  // namespace sb::tools
