@@ -1,0 +1,1 @@
+sb_add_benchmark(sim_bench SOURCES sim_bench.cc LIBS sb::sim)
