@@ -1,8 +1,66 @@
-// Placeholder: replaced by the change that implements `soccerbench calibrate`.
+// `soccerbench calibrate`: fits an image -> world calibration (bilinear map of
+// the paper's eq. (2), homography, or camera model) to point pairs and writes it.
+#include <cstdio>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "match/vision_io.h"
 #include "tools/commands.h"
+#include "vision/calibration.h"
 
 namespace sb::tools {
+namespace {
 
-void AddCalibrateCommand(CLI::App& /*app*/, Handler* /*run*/) {}
+cv::Size ParseImageSize(const std::string& s) {
+  const auto x = s.find('x');
+  try {
+    if (x == std::string::npos) throw std::invalid_argument("no x");
+    std::size_t end_w = 0, end_h = 0;
+    const int w = std::stoi(s.substr(0, x), &end_w);
+    const int h = std::stoi(s.substr(x + 1), &end_h);
+    if (end_w != x || end_h != s.size() - x - 1 || w <= 0 || h <= 0) {
+      throw std::invalid_argument("bad");
+    }
+    return {w, h};
+  } catch (const std::exception&) {
+    throw std::invalid_argument("--image-size '" + s + "': expected WIDTHxHEIGHT, e.g. 640x480");
+  }
+}
+
+}  // namespace
+
+void AddCalibrateCommand(CLI::App& app, Handler* run) {
+  struct Options {
+    std::string points, model, image_size, out;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand(
+      "calibrate", "Fit an image->world calibration to point pairs and print its residual");
+  cmd->add_option("--points", o->points,
+                  "YAML file: points: [{u: px, v: px, x: m, y: m, z: m (optional)}, ...]")
+      ->required();
+  cmd->add_option("--model", o->model, "bilinear (the paper's eq. (2)), homography or camera")
+      ->required()
+      ->check(CLI::IsMember({"bilinear", "homography", "camera"}));
+  cmd->add_option("--image-size", o->image_size,
+                  "WIDTHxHEIGHT (default: the points file's image_size, else 640x480)");
+  cmd->add_option("--out", o->out, "calibration YAML to write")->required();
+  cmd->callback([o, run] {
+    *run = [o] {
+      const match::PointFile pf = match::LoadPointFile(o->points);
+      cv::Size size(640, 480);
+      if (pf.image_size) size = *pf.image_size;
+      if (!o->image_size.empty()) size = ParseImageSize(o->image_size);
+      const vision::CalibModel model = vision::ParseCalibModel(o->model);
+      const vision::Calibration c = vision::Calibration::Fit(pf.points, model, size);
+      match::SaveCalibration(o->out, c);
+      std::printf("model %s, %d of %zu points fitted, image %dx%d, residual RMS %.3f mm -> %s\n",
+                  vision::CalibModelName(model), c.params().num_points, pf.points.size(),
+                  size.width, size.height, c.rms_mm(), o->out.c_str());
+      return 0;
+    };
+  });
+}
 
 }  // namespace sb::tools

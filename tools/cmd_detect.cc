@@ -1,8 +1,147 @@
-// Placeholder: replaced by the change that implements `soccerbench detect`.
+// `soccerbench detect`: runs the vision pipeline over image files in order
+// (so the dynamic windows carry from frame to frame) and prints detections.
+#include <opencv2/imgcodecs.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "common/angle.h"
+#include "match/vision_io.h"
+#include "match/yaml_util.h"
 #include "tools/commands.h"
+#include "vision/pipeline.h"
 
 namespace sb::tools {
+namespace {
 
-void AddDetectCommand(CLI::App& /*app*/, Handler* /*run*/) {}
+nlohmann::json ToJson(const std::string& image, const vision::Detections& d) {
+  nlohmann::json j;
+  j["image"] = image;
+  if (d.ball.found) {
+    j["ball"] = {{"x", d.ball.world.x}, {"y", d.ball.world.y}};
+  } else {
+    j["ball"] = nullptr;
+  }
+  j["robots"] = nlohmann::json::array();
+  for (const vision::RobotDetection& r : d.robots) {
+    if (!r.found) continue;
+    j["robots"].push_back({{"team", TeamName(r.id.team)},
+                           {"id", r.id.id},
+                           {"x", r.pose.x},
+                           {"y", r.pose.y},
+                           {"theta", r.pose.theta}});
+  }
+  return j;
+}
+
+void PrintText(const std::string& image, const vision::Detections& d) {
+  std::printf("%s:", image.c_str());
+  if (d.ball.found) {
+    std::printf(" ball (%.4f, %.4f) m%s", d.ball.world.x, d.ball.world.y,
+                d.ball.fallback ? " [full frame]" : "");
+  } else {
+    std::printf(" ball not found");
+  }
+  for (const vision::RobotDetection& r : d.robots) {
+    if (!r.found) continue;
+    std::printf(" | %c%d (%.4f, %.4f) m %.1f deg", r.id.team == TeamColor::kYellow ? 'Y' : 'B',
+                r.id.id, r.pose.x, r.pose.y, RadToDeg(r.pose.theta));
+  }
+  std::printf(" | %.3f ms\n", d.elapsed_ms);
+}
+
+}  // namespace
+
+void AddDetectCommand(CLI::App& app, Handler* run) {
+  struct Options {
+    std::string calib, colors, overlay;
+    bool json = false;
+    double period_s = 0.035;
+    double vmax_mps = 4.0;
+    std::vector<std::string> images;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand(
+      "detect", "Detect the ball and robots in image files (a sequence, in the order given)");
+  cmd->add_option("--calib", o->calib, "calibration YAML from `soccerbench calibrate`")->required();
+  cmd->add_option("--colors", o->colors,
+                  "colour classes YAML (default: built-in, config/colors.yaml)");
+  cmd->add_flag("--json", o->json, "print one JSON array, one object per image");
+  cmd->add_option("--overlay", o->overlay,
+                  "directory to write each frame with windows, detections and ids drawn on it");
+  cmd->add_option("--period", o->period_s, "seconds between images (T of eq. (3))")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--vmax", o->vmax_mps, "fastest ball speed in m/s (v_max of eq. (3))")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("images", o->images, "PNG/JPEG images")->required();
+  cmd->callback([o, run] {
+    *run = [o] {
+      const vision::Calibration calib = match::LoadCalibration(o->calib);
+      vision::VisionConfig config;
+      if (!o->colors.empty()) config.colors = match::LoadColorClasses(o->colors);
+      config.period_s = o->period_s;
+      config.ball_vmax_mps = o->vmax_mps;
+      vision::VisionPipeline pipeline(config, calib);
+      if (!o->overlay.empty()) std::filesystem::create_directories(o->overlay);
+      int status = 0;
+      nlohmann::json all = nlohmann::json::array();
+      for (std::size_t k = 0; k < o->images.size(); ++k) {
+        const std::string& path = o->images[k];
+        std::string error;
+        cv::Mat img;
+        if (!std::filesystem::is_regular_file(path)) {
+          error = "no such image file";
+        } else if (img = cv::imread(path, cv::IMREAD_COLOR); img.empty()) {
+          error = "cannot read image";
+        } else if (img.size() != calib.image_size()) {
+          error = "image is " + std::to_string(img.cols) + "x" + std::to_string(img.rows) +
+                  ", calibration is " + std::to_string(calib.image_size().width) + "x" +
+                  std::to_string(calib.image_size().height);
+        }
+        if (!error.empty()) {
+          std::cerr << "soccerbench: " << path << ": " << error << "\n";
+          status = 2;
+          pipeline.Reset();  // the sequence is broken: search the next frame whole
+          if (o->json) {
+            all.push_back({{"image", path},
+                           {"ball", nullptr},
+                           {"robots", nlohmann::json::array()},
+                           {"error", error}});
+          }
+          continue;
+        }
+        const vision::Detections d = pipeline.Process(img, static_cast<double>(k) * o->period_s);
+        if (o->json) {
+          all.push_back(ToJson(path, d));
+        } else {
+          PrintText(path, d);
+        }
+        if (!o->overlay.empty()) {
+          cv::Mat out = img.clone();
+          pipeline.DrawOverlay(out, d);
+          const std::string dst = (std::filesystem::path(o->overlay) /
+                                   (std::filesystem::path(path).stem().string() + ".png"))
+                                      .string();
+          const std::string tmp = match::TempPathFor(dst);
+          if (!cv::imwrite(tmp, out)) {
+            std::filesystem::remove(tmp);
+            std::cerr << "soccerbench: " << dst << ": cannot write overlay\n";
+            status = 2;
+          } else {
+            match::CommitTemp(tmp, dst);
+          }
+        }
+      }
+      if (o->json) std::cout << all.dump(2) << "\n";
+      return status;
+    };
+  });
+}
 
 }  // namespace sb::tools

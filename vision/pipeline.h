@@ -1,0 +1,56 @@
+#pragma once
+// The vision pipeline of section 2.1: one BGR frame in, ball and robot poses
+// out. Keeps the last detections so the next frame searches dynamic windows.
+
+#include <opencv2/core.hpp>
+
+#include <optional>
+
+#include "vision/ball_detector.h"
+#include "vision/blobs.h"
+#include "vision/calibration.h"
+#include "vision/colors.h"
+#include "vision/detections.h"
+#include "vision/robot_detector.h"
+
+namespace sb::vision {
+
+/// Ball and robot detection across a sequence of frames.
+class VisionPipeline {
+ public:
+  /// Validates the config (std::invalid_argument) and builds the colour table.
+  VisionPipeline(const VisionConfig& config, Calibration calibration);
+
+  /// Processes one CV_8UC3 frame of the calibration's image size (else
+  /// std::invalid_argument). The ball window is centred on
+  /// `predicted_ball_px` when given, else on the last detection.
+  Detections Process(const cv::Mat& bgr, double time_s,
+                     std::optional<cv::Point2d> predicted_ball_px = std::nullopt);
+
+  /// Draws windows, detections, ids and headings onto a BGR image.
+  void DrawOverlay(cv::Mat& bgr, const Detections& d) const;
+
+  /// Forgets the last detections (the next frame is a full-frame search).
+  void Reset();
+
+  /// The calibration in use.
+  const Calibration& calibration() const { return calib_; }
+  /// The configuration in use.
+  const VisionConfig& config() const { return config_; }
+  /// The ball detector (eq. (3) window geometry).
+  const BallDetector& ball_detector() const { return ball_; }
+  /// The colour lookup table.
+  const ColorTable& color_table() const { return table_; }
+
+ private:
+  VisionConfig config_;
+  Calibration calib_;
+  ColorTable table_;
+  BallDetector ball_;
+  RobotDetector robots_;
+  BlobFinder finder_;
+  std::optional<cv::Point2d> last_ball_px_;
+  std::array<RobotDetection, kNumRobots> last_robots_{};
+};
+
+}  // namespace sb::vision
