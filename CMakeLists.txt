@@ -18,6 +18,11 @@ option(SB_WERROR "Treat warnings as errors (CI builds)" OFF)
 # -ffp-contract=off: no fused multiply-add, so the same seed gives the same
 # result bit for bit whatever the optimiser decides.
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+# GCC 12 reports -Wrestrict falsely on "literal" + std::string at -O2/-O3
+# (GCC bug 105329); it would break -Werror builds on correct code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 if(SB_WERROR)
   add_compile_options(-Werror)
 endif()

@@ -75,10 +75,8 @@ std::string StrictMap::Qualified(const std::string& key) const {
 
 std::string TempPathFor(const std::string& path) {
   const std::filesystem::path p(path);
-  // append(), not "." + string: GCC 12 warns falsely (-Wrestrict) on that at -O3.
-  std::string name(".");
-  name.append(p.stem().string()).append(".tmp").append(std::to_string(::getpid()));
-  name.append(p.extension().string());
+  const std::string name =
+      "." + p.stem().string() + ".tmp" + std::to_string(::getpid()) + p.extension().string();
   return (p.parent_path() / name).string();
 }
 

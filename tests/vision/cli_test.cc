@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "match/vision_io.h"
+#include "tests/cli_fixture.h"
 #include "tests/vision/synthetic.h"
 
 namespace sb::vision {
@@ -19,33 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class CliTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           (std::string("sb_vision_cli_") +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  // Runs soccerbench with `args`; returns the exit code, stdout and stderr.
-  int Run(const std::string& args, std::string* out, std::string* err) {
-    const std::string o = (dir_ / "stdout.txt").string(), e = (dir_ / "stderr.txt").string();
-    const std::string cmd = std::string(SB_SOCCERBENCH) + " " + args + " >" + o + " 2>" + e;
-    const int status = std::system(cmd.c_str());
-    auto slurp = [](const std::string& p) {
-      std::ifstream in(p);
-      std::stringstream ss;
-      ss << in.rdbuf();
-      return ss.str();
-    };
-    *out = slurp(o);
-    *err = slurp(e);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  }
-  std::string P(const std::string& name) const { return (dir_ / name).string(); }
-  fs::path dir_;
-};
+using CliTest = sb::clitest::CliFixture;
 
 TEST_F(CliTest, CalibrateThenDetectASequence) {
   const Calibration truth = testing::TrueCamera(2.0, 5.0, -0.06, 0.0);

@@ -1,0 +1,78 @@
+// The CLI end to end: what each command writes, and how it refuses bad input
+// (a clear message naming the file/line/key, exit code 2, no half-written files).
+#include <gtest/gtest.h>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "tests/cli_fixture.h"
+
+namespace sb {
+namespace {
+
+using Cli = clitest::CliFixture;
+using nlohmann::json;
+
+TEST_F(Cli, SimDemoIsDeterministicJson) {
+  std::string out1, out2, err;
+  ASSERT_EQ(Run("sim --seed 5 --duration 20 --json", &out1, &err), 0) << err;
+  ASSERT_EQ(Run("sim --seed 5 --duration 20 --json", &out2, &err), 0) << err;
+  const json a = json::parse(out1), b = json::parse(out2);
+  EXPECT_EQ(a.at("ticks"), 20000);
+  EXPECT_EQ(a.at("final_hash"), b.at("final_hash"));
+}
+
+TEST_F(Cli, RenderWritesFrameAndTruthThatAgree) {
+  std::string out, err;
+  ASSERT_EQ(
+      Run("render --seed 3 --time 2 --out " + P("f.png") + " --truth " + P("t.json"), &out, &err),
+      0)
+      << err;
+  const cv::Mat img = cv::imread(P("f.png"));
+  ASSERT_EQ(img.cols, 640);
+  ASSERT_EQ(img.rows, 480);
+  const json t = json::parse(Slurp(P("t.json")));
+  const double u = t.at("ball").at("u"), v = t.at("ball").at("v");
+  ASSERT_TRUE(u > 2 && u < 637 && v > 2 && v < 477);
+  // The ball's pixel is orange (R high, B low) in the written frame.
+  const cv::Vec3b px = img.at<cv::Vec3b>(static_cast<int>(v + 0.5), static_cast<int>(u + 0.5));
+  EXPECT_GT(px[2], 150);
+  EXPECT_LT(px[0], 90);
+  EXPECT_EQ(t.at("robots").size(), 6u);
+  EXPECT_EQ(FileCount(), 2);  // nothing else (no temporaries)
+}
+
+TEST_F(Cli, RenderRefusesUnknownCameraKeyNamingFileAndLine) {
+  const std::string cam = Write("cam.yaml", "model:\n  fov_y_deg: 40\n  zoom: 2\n");
+  std::string out, err;
+  EXPECT_EQ(Run("render --camera " + cam + " --out " + P("f.png"), &out, &err), 2);
+  EXPECT_NE(err.find("cam.yaml:3"), std::string::npos) << err;
+  EXPECT_NE(err.find("zoom"), std::string::npos) << err;
+  EXPECT_EQ(FileCount(), 1);  // only cam.yaml: no frame, no temporary
+}
+
+TEST_F(Cli, RenderRefusesBadCameraValue) {
+  const std::string cam = Write("cam.yaml", "model:\n  fov_y_deg: 400\n");
+  std::string out, err;
+  EXPECT_EQ(Run("render --camera " + cam + " --out " + P("f.png"), &out, &err), 2);
+  EXPECT_NE(err.find("fov_y_deg"), std::string::npos) << err;
+}
+
+TEST_F(Cli, RenderIntoMissingFolderFailsCleanly) {
+  std::string out, err;
+  EXPECT_NE(Run("render --out " + P("no/such/dir/f.png"), &out, &err), 0);
+  EXPECT_FALSE(err.empty());
+  EXPECT_EQ(FileCount(), 0);
+}
+
+TEST_F(Cli, UnknownSubcommandOrOptionIsAUsageError) {
+  std::string out, err;
+  EXPECT_NE(Run("fly", &out, &err), 0);
+  EXPECT_NE(Run("sim --warp 9", &out, &err), 0);
+  EXPECT_NE(err.find("warp"), std::string::npos) << err;
+}
+
+}  // namespace
+}  // namespace sb
