@@ -1,17 +1,21 @@
-// `soccerbench render`: one camera frame of a kickoff (optionally after S
-// seconds of seeded demo play), plus ground truth and calibration points.
+// `soccerbench render`: one camera frame of a kickoff or a scenario's start
+// (optionally after S seconds of the real match loop), plus ground truth and
+// calibration points.
 
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 
+#include "common/rng.h"
+#include "match/match.h"
+#include "match/scenario.h"
 #include "match/yaml_util.h"
-#include "sim/demo.h"
 #include "sim/sim.h"
 #include "tools/commands.h"
 
@@ -26,8 +30,9 @@ namespace sb::tools {
 namespace {
 
 struct RenderOptions {
-  std::uint64_t seed = 1;
+  std::optional<std::uint64_t> seed;
   std::string out;
+  std::string scenario;
   double time_s = 0.0;
   std::string truth;
   std::string camera;
@@ -83,31 +88,51 @@ std::string PointsYaml(const std::vector<camera::CalibrationPoint>& pts) {
   return o.str();
 }
 
+// Keeps the ground truth of the last control frame.
+class LastTruth : public match::MatchObserver {
+ public:
+  void OnFrame(const match::FrameInfo& info) override {
+    if (info.truth != nullptr) state = *info.truth;
+  }
+  WorldState state;
+};
+
 int RunRender(const RenderOptions& o) {
   if (!std::isfinite(o.time_s) || o.time_s < 0.0) {
     throw std::invalid_argument("--time must be a non-negative number of seconds");
   }
-  const sim::SimConfig sim_config;
-  camera::CameraConfig cam;
-  cam.field = sim_config.field;
-  cam.robot = sim_config.robot;
-  cam.ball = sim_config.ball;
+  if (o.out.empty() && o.points.empty()) {
+    throw std::invalid_argument("render: give --out FRAME.png and/or --points POINTS.yaml");
+  }
+  std::uint64_t seed = o.seed.value_or(1);
+  match::MatchOptions options;
+  if (!o.scenario.empty()) {
+    const match::Scenario sc = match::LoadScenario(o.scenario);
+    options = sc.options;
+    if (!o.seed) seed = sc.seed;
+  }
+  // The scene comes from the real loop (truth mode: no frames rendered on the way).
+  options.mode = match::Mode::kTruth;
+  match::MatchConfig config = match::BuildMatchConfig(options);
+  WorldState state = match::InitialWorld(config);
+  if (o.time_s > 0) {
+    config.options.duration_s = o.time_s;
+    LastTruth last;
+    match::RunMatch(config, seed, &last);
+    state = last.state;
+  }
+
+  camera::CameraConfig cam = config.camera;
   if (!o.camera.empty()) cam = match::LoadCameraConfig(o.camera, cam);
   if (cam.imperfections.drop_rate > 0) {
     std::cerr << "soccerbench render: ignoring imperfections.drop_rate for a single frame\n";
     cam.imperfections.drop_rate = 0;
   }
 
-  sim::Sim world(sim_config, o.seed);
-  world.SetState(sim::KickoffState(sim_config, TeamColor::kYellow, true));
-  if (o.time_s > 0) {
-    sim::DemoDriver driver(sim_config, o.seed);
-    const std::int64_t ticks = std::llround(o.time_s / sim::kTickSeconds);
-    for (std::int64_t k = 0; k < ticks; ++k) world.Step(driver.Commands(world.state()));
-  }
-  const WorldState& state = world.state();
-
-  camera::Renderer renderer(cam, o.seed);
+  // Same camera stream as the match, so the frame equals the match's frame at that tick.
+  camera::Renderer renderer(cam, Derive(seed, match::kCameraStream));
+  if (!o.points.empty()) match::WriteFileAtomic(o.points, PointsYaml(CalibrationTargets(renderer)));
+  if (o.out.empty()) return 0;
   const camera::Frame frame = renderer.Render(state);
   const std::string tmp = match::TempPathFor(o.out);
   if (!cv::imwrite(tmp, frame.bgr)) {
@@ -118,7 +143,6 @@ int RunRender(const RenderOptions& o) {
   if (!o.truth.empty()) {
     match::WriteFileAtomic(o.truth, Truth(state, renderer, frame).dump(2) + "\n");
   }
-  if (!o.points.empty()) match::WriteFileAtomic(o.points, PointsYaml(CalibrationTargets(renderer)));
   std::printf("wrote %s (tick %lld, %dx%d)\n", o.out.c_str(),
               static_cast<long long>(frame.capture_tick), frame.bgr.cols, frame.bgr.rows);
   return 0;
@@ -137,12 +161,13 @@ int RunRender(const RenderOptions&) {
 void AddRenderCommand(CLI::App& app, Handler* run) {
   auto opts = std::make_shared<RenderOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "render", "Render one overhead camera frame (PNG) of a kickoff or of S seconds of demo play");
-  cmd->add_option("--seed", opts->seed, "Random seed (camera noise, demo play)")
-      ->capture_default_str();
-  cmd->add_option("--out", opts->out, "Output image (PNG)")->required();
-  cmd->add_option("--time", opts->time_s, "Seconds of seeded demo play before the frame")
-      ->capture_default_str();
+      "render", "Render one overhead camera frame (PNG) of a kickoff, a scenario or S s of play");
+  cmd->add_option("--seed", opts->seed,
+                  "Random seed: camera noise and the match (default 1, or the scenario's)");
+  cmd->add_option("--out", opts->out, "Output image (PNG)");
+  cmd->add_option("--scenario", opts->scenario, "Start from this scenario file's placement");
+  cmd->add_option("--time", opts->time_s,
+                  "Seconds of the match loop (truth mode) before the frame (default 0)");
   cmd->add_option("--truth", opts->truth, "Write ground truth (poses and pixels) as JSON");
   cmd->add_option("--camera", opts->camera, "Camera config YAML (see docs/notes/camera.md)");
   cmd->add_option("--points", opts->points,

@@ -67,6 +67,34 @@ TEST_F(Cli, RenderIntoMissingFolderFailsCleanly) {
   EXPECT_EQ(FileCount(), 0);
 }
 
+TEST_F(Cli, RenderStartsFromAScenarioPlacement) {
+  const std::string sc = Write("s.yaml",
+                               "ball: {pos: [0.25, -0.15], vel: [0, 0]}\n"
+                               "robots:\n  - {robot: blue2, pose: [-0.3, 0.2, 90]}\n");
+  std::string out, err;
+  ASSERT_EQ(Run("render --scenario " + sc + " --out " + P("f.png") + " --truth " + P("t.json"),
+                &out, &err),
+            0)
+      << err;
+  const json t = json::parse(Slurp(P("t.json")));
+  EXPECT_DOUBLE_EQ(t.at("ball").at("x").get<double>(), 0.25);
+  EXPECT_DOUBLE_EQ(t.at("ball").at("y").get<double>(), -0.15);
+  const json& blue2 = t.at("robots").at(5);
+  EXPECT_EQ(blue2.at("team"), "blue");
+  EXPECT_EQ(blue2.at("id"), 2);
+  EXPECT_NEAR(blue2.at("theta").get<double>(), 1.5707963267948966,
+              1e-9);  // scenario angles are degrees
+}
+
+TEST_F(Cli, RenderRefusesAScenarioWithAnUnknownKey) {
+  const std::string sc = Write("s.yaml", "duration_s: 5\nbal: {pos: [0, 0]}\n");
+  std::string out, err;
+  EXPECT_EQ(Run("render --scenario " + sc + " --out " + P("f.png"), &out, &err), 2);
+  EXPECT_NE(err.find("s.yaml:2"), std::string::npos) << err;
+  EXPECT_NE(err.find("bal"), std::string::npos) << err;
+  EXPECT_EQ(FileCount(), 1);
+}
+
 TEST_F(Cli, UnknownSubcommandOrOptionIsAUsageError) {
   std::string out, err;
   EXPECT_NE(Run("fly", &out, &err), 0);
