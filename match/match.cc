@@ -1,0 +1,428 @@
+#include "match/match.h"
+
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <stdexcept>
+#include <vector>
+
+#include <opencv2/imgproc.hpp>
+
+#include "common/angle.h"
+#include "common/rng.h"
+#include "match/latency_queue.h"
+#include "match/metrics.h"
+#include "vision/calibration.h"
+#include "vision/pipeline.h"
+#include "vision/predict/robot_filter.h"
+
+namespace sb::match {
+namespace {
+
+using Commands = std::array<WheelCommand, kNumRobots>;
+
+// The vision half of the loop: renderer, calibration and pipeline.
+struct VisionStage {
+#if SB_WITH_OSMESA
+  explicit VisionStage(const MatchConfig& cfg, std::uint64_t seed)
+      : renderer(cfg.camera, Derive(seed, kCameraStream)),
+        pipeline(cfg.vision, Fit(cfg, renderer)) {}
+
+  static vision::Calibration Fit(const MatchConfig& cfg, const camera::Renderer& r) {
+    std::vector<vision::PointPair> pts;
+    for (const auto& p : camera::CalibrationTargets(r)) pts.push_back({p.u, p.v, p.x, p.y, p.z});
+    return vision::Calibration::Fit(
+        pts, vision::ParseCalibModel(cfg.options.calib_model),
+        cv::Size(cfg.camera.model.width_px, cfg.camera.model.height_px));
+  }
+
+  camera::Renderer renderer;
+  vision::VisionPipeline pipeline;
+#else
+  explicit VisionStage(const MatchConfig&, std::uint64_t) {
+    throw std::invalid_argument(
+        "mode vision: built without OSMesa (SB_WITH_OSMESA=OFF); use truth");
+  }
+#endif
+};
+
+std::int64_t SecondsToTicks(double s) { return static_cast<std::int64_t>(std::llround(s * 1e3)); }
+
+double Deg(double rad) { return rad * 180.0 / kPi; }
+
+}  // namespace
+
+MatchConfig BuildMatchConfig(const MatchOptions& o) {
+  Validate(o);
+  MatchConfig c;
+  c.options = o;
+  const double period_s = 1e-3 * o.period_ms;
+  // Referee timing follows the match length.
+  auto& ref = c.sim.referee;
+  ref.enabled = o.referee;
+  ref.two_halves = o.two_halves;
+  const std::int64_t total = SecondsToTicks(o.duration_s);
+  ref.half_ticks = o.two_halves ? std::max<std::int64_t>(1, total / 2) : total;
+  ref.switch_sides_at_half = o.switch_sides_at_half;
+  if (o.stuck_s) ref.stuck_ticks = std::max<std::int64_t>(1, SecondsToTicks(*o.stuck_s));
+  c.sim.Validate();
+  // One geometry everywhere.
+  c.camera.field = c.sim.field;
+  c.camera.robot = c.sim.robot;
+  c.camera.ball = c.sim.ball;
+  auto& im = c.camera.imperfections;
+  if (o.camera.noise_sigma) im.noise_sigma = *o.camera.noise_sigma;
+  if (o.camera.vignetting) im.vignetting = *o.camera.vignetting;
+  if (o.camera.flicker) im.flicker = *o.camera.flicker;
+  if (o.camera.exposure_s) im.exposure_s = *o.camera.exposure_s;
+  if (o.camera.drop_rate) im.drop_rate = *o.camera.drop_rate;
+  if (o.camera.tilt_deg) c.camera.model.tilt_deg = *o.camera.tilt_deg;
+  if (o.camera.k1) c.camera.model.k1 = *o.camera.k1;
+  c.vision.field = c.sim.field;
+  c.vision.robot = c.sim.robot;
+  c.vision.ball = c.sim.ball;
+  c.vision.period_s = period_s;
+  c.vision.exposure_s = std::max(c.vision.exposure_s, im.exposure_s);
+  c.vision.patch_size_m = c.camera.patch_size_m;
+  c.vision.patch_offset_m = c.camera.patch_offset_m;
+  c.predictor.field = c.sim.field;
+  c.predictor.ball = c.sim.ball;
+  c.predictor.period_s = period_s;
+  c.strategy.robot = c.sim.robot;
+  c.strategy.ball = c.sim.ball;
+  c.strategy.max_wheel_speed_mps = c.sim.robot.max_wheel_speed_mps;
+  c.limits.max_wheel_speed_mps = c.sim.robot.max_wheel_speed_mps;
+  c.limits.wheel_track_m = c.sim.robot.wheel_track_m;
+  return c;
+}
+
+WorldState InitialWorld(const MatchConfig& config) {
+  const InitialState& init = config.options.initial;
+  WorldState w =
+      sim::KickoffState(config.sim, init.kicking_team, config.options.yellow_defends_left);
+  if (init.explicit_robots) {
+    for (auto& r : w.robots) {
+      r.active = false;
+      r.twist = {};
+      r.wheel = {};
+    }
+  }
+  for (const RobotSetup& s : init.robots) {
+    RobotState& r = w.robot(s.id);
+    r.active = s.active;
+    r.pose = s.pose;
+    r.pose.theta = WrapAngle(s.pose.theta);
+    r.twist = s.twist;
+    // Wheels consistent with the body's forward speed and turn rate.
+    const double fwd = s.twist.vx * std::cos(r.pose.theta) + s.twist.vy * std::sin(r.pose.theta);
+    const double half_track = 0.5 * config.sim.robot.wheel_track_m;
+    r.wheel = {fwd - s.twist.omega * half_track, fwd + s.twist.omega * half_track};
+  }
+  if (init.ball) w.ball = *init.ball;
+  w.tick = 0;
+  return w;
+}
+
+MatchResult RunMatch(const MatchConfig& cfg, std::uint64_t seed, MatchObserver* observer) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  const MatchOptions& o = cfg.options;
+  Validate(o);
+  const bool vision_mode = o.mode == Mode::kVision;
+
+  sim::Sim sim(cfg.sim, Derive(seed, kSimStream));
+  sim.SetState(InitialWorld(cfg));
+
+  std::unique_ptr<VisionStage> vis;
+  if (vision_mode) {
+    // OSMesa is used only while a Renderer builds its static scene; building two
+    // at once from different bench threads is serialised to be safe.
+    static std::mutex build_mutex;
+    std::lock_guard<std::mutex> lock(build_mutex);
+    vis = std::make_unique<VisionStage>(cfg, seed);
+  }
+
+  auto predictor = predict::MakeBallPredictor(o.predictor, cfg.predictor);
+  predict::RobotFilterConfig rf;
+  rf.period_s = 1e-3 * o.period_ms;
+  std::vector<predict::RobotFilter> filters(kNumRobots, predict::RobotFilter(rf));
+
+  // Motion controllers by name (shared by the robots that use them).
+  std::map<std::string, std::shared_ptr<const controller::MotionController>> motions;
+  auto motion = [&](const std::string& name) {
+    auto& m = motions[name];
+    if (!m) m = controller::MakeMotionController(name, cfg.limits, cfg.fll_path);
+    return m;
+  };
+  const controller::TeamStrategy yellow(cfg.strategy, motion(o.yellow_controller));
+  const controller::TeamStrategy blue(cfg.strategy, motion(o.blue_controller));
+  std::array<controller::TeamState, 2> team_state{};
+  // Goalkeeper ablation: another controller for id 0 while it keeps goal / clears.
+  std::array<std::shared_ptr<const controller::MotionController>, 2> keeper_motion{};
+  if (o.yellow_keeper_controller) keeper_motion[0] = motion(*o.yellow_keeper_controller);
+  if (o.blue_keeper_controller) keeper_motion[1] = motion(*o.blue_keeper_controller);
+  // Robots driven straight to a pose (scenarios) instead of by the strategy.
+  std::array<std::optional<Pose2>, kNumRobots> goto_target{};
+  std::array<std::shared_ptr<const controller::MotionController>, kNumRobots> goto_motion{};
+  for (const RobotSetup& s : o.initial.robots) {
+    if (!s.goto_target) continue;
+    const int i = RobotIndex(s.id);
+    goto_target[i] = s.goto_target;
+    goto_motion[i] = motion(
+        s.controller ? *s.controller
+                     : (s.id.team == TeamColor::kYellow ? o.yellow_controller : o.blue_controller));
+  }
+
+  Rng noise_rng(Derive(seed, kNoiseStream));
+  LatencyQueue<Commands> queue(Commands{});
+  ShotCounter shots(cfg.sim.field, cfg.sim.ball);
+
+  const std::int64_t period = o.period_ms;
+  const std::int64_t latency = o.latency_ms;
+  const double latency_s = 1e-3 * static_cast<double>(latency);
+  // The predictor's error is measured at the latency rounded to whole frames.
+  const std::int64_t pred_horizon = period * ((latency + period / 2) / period);
+  std::deque<std::pair<std::int64_t, Vec2>> pending_pred;
+  const std::int64_t end_tick = SecondsToTicks(o.duration_s);
+  const double ball_r = cfg.sim.ball.radius_m;
+
+  MatchResult res;
+  res.seed = seed;
+  res.duration_s = o.duration_s;
+  res.mode = o.mode;
+  const WorldState& w = sim.state();
+  res.home.controller = o.yellow_controller;
+  res.home.color = TeamColor::kYellow;
+  res.home.attack_sign = AttackSign(w, TeamColor::kYellow);
+  res.away.controller = o.blue_controller;
+  res.away.color = TeamColor::kBlue;
+  res.away.attack_sign = AttackSign(w, TeamColor::kBlue);
+
+  std::vector<double> ball_err, robot_err, heading_err, pred_err;
+  int processed = 0, ball_found = 0, window_hits = 0;
+  double vision_ms = 0.0;
+  const bool want_frames = observer && observer->WantsFrames();
+
+  auto restart = [&](double t, bool kickoff) {
+    predictor->Reset();
+    for (auto& f : filters) f.Reset();
+    if (vis) vis->pipeline.Reset();
+    pending_pred.clear();
+    shots.OnRestart();
+    if (observer) observer->OnRestart(t, kickoff);
+  };
+
+  while (w.tick < end_tick) {
+    const std::int64_t tick = w.tick;
+    const double t = TickToSeconds(tick);
+    FrameInfo info;
+    info.tick = tick;
+    info.time_s = t;
+    info.truth = &w;
+
+    // 1. Measure: a camera frame through the vision pipeline, or noisy truth.
+    cv::Mat overlay;
+    std::optional<vision::Detections> det;
+    if (vision_mode) {
+      camera::Frame frame = vis->renderer.Render(w);
+      if (!frame.dropped) {
+        std::optional<cv::Point2d> hint;
+        if (predictor->initialized()) {
+          const BallState p = predictor->PredictAt(t);
+          hint = vis->pipeline.calibration().WorldToImage({p.pos.x, p.pos.y, ball_r});
+        }
+        det = vis->pipeline.Process(frame.bgr, t, hint);
+        vision_ms += det->elapsed_ms;
+        info.measured = true;
+        if (det->ball.found) info.ball_measured = det->ball.world;
+        for (int i = 0; i < kNumRobots; ++i) {
+          if (det->robots[i].found) info.robots_measured[i] = det->robots[i].pose;
+        }
+        if (want_frames) {
+          overlay = frame.bgr.clone();
+          vis->pipeline.DrawOverlay(overlay, *det);
+        }
+      } else {
+        ++res.vision.frames_dropped;
+      }
+    } else {
+      // Same number of draws every frame, so the stream does not depend on the state.
+      const bool dropped = Uniform(noise_rng, 0.0, 1.0) < o.truth_noise.drop_rate;
+      const double s = o.truth_noise.pos_sigma_m, sh = o.truth_noise.heading_sigma_rad;
+      const double bx = Gaussian(noise_rng) * s, by = Gaussian(noise_rng) * s;
+      std::array<Pose2, kNumRobots> rn{};
+      for (auto& n : rn)
+        n = {Gaussian(noise_rng) * s, Gaussian(noise_rng) * s, Gaussian(noise_rng) * sh};
+      if (!dropped) {
+        info.measured = true;
+        info.ball_measured = Vec2{w.ball.pos.x + bx, w.ball.pos.y + by};
+        for (int i = 0; i < kNumRobots; ++i) {
+          const RobotState& r = w.robots[i];
+          if (!r.active) continue;
+          info.robots_measured[i] =
+              Pose2{r.pose.x + rn[i].x, r.pose.y + rn[i].y, WrapAngle(r.pose.theta + rn[i].theta)};
+        }
+      } else {
+        ++res.vision.frames_dropped;
+      }
+    }
+
+    // 2. Vision error against the ground truth at the capture tick.
+    if (info.measured) {
+      ++processed;
+      if (info.ball_measured) {
+        ++ball_found;
+        ball_err.push_back(1e3 * Norm(*info.ball_measured - w.ball.pos));
+        if (det && !det->ball.fallback) ++window_hits;
+      }
+      for (int i = 0; i < kNumRobots; ++i) {
+        if (!info.robots_measured[i] || !w.robots[i].active) continue;
+        const Pose2& m = *info.robots_measured[i];
+        const Pose2& p = w.robots[i].pose;
+        robot_err.push_back(1e3 * std::hypot(m.x - p.x, m.y - p.y));
+        heading_err.push_back(std::fabs(Deg(WrapAngle(m.theta - p.theta))));
+      }
+    }
+
+    // 3. Predictors, with the capture time.
+    predictor->Update(info.ball_measured, t);
+    for (int i = 0; i < kNumRobots; ++i) filters[i].Update(info.robots_measured[i], t);
+    while (!pending_pred.empty() && pending_pred.front().first <= tick) {
+      if (pending_pred.front().first == tick) {
+        pred_err.push_back(1e3 * Norm(pending_pred.front().second - w.ball.pos));
+      }
+      pending_pred.pop_front();
+    }
+    if (predictor->initialized()) {
+      pending_pred.emplace_back(tick + pred_horizon,
+                                predictor->PredictAt(TickToSeconds(tick + pred_horizon)).pos);
+    }
+
+    // 4. Observations at now + latency, and the teams' commands.
+    const double t_act = t + latency_s;
+    controller::Observation obs;
+    obs.time_s = t_act;
+    obs.field = cfg.sim.field;
+    obs.forecast_dt_s = 1e-3 * static_cast<double>(period);
+    for (int i = 0; i < kNumRobots; ++i) {
+      auto& e = obs.robots[i];
+      e.valid = filters[i].initialized();
+      if (e.valid) {
+        e.pose = filters[i].PredictAt(t_act);
+        e.twist = filters[i].twist();
+      }
+    }
+    if (predictor->initialized()) {
+      const BallState b = predictor->PredictAt(t_act);
+      obs.ball = {b.pos, b.vel, true};
+      obs.ball_forecast = predict::Forecast(*predictor, t_act, obs.forecast_dt_s, o.forecast_steps);
+    }
+    info.ball_estimate = predictor->Estimate();
+    info.ball_predicted = obs.ball.pos;
+    info.ball_forecast = obs.ball_forecast;
+
+    Commands cmds{};
+    for (int team = 0; team < 2; ++team) {
+      obs.team = static_cast<TeamColor>(team);
+      obs.attack_sign = AttackSign(w, obs.team);
+      const auto out = (team == 0 ? yellow : blue).Update(obs, &team_state[team]);
+      for (int id = 0; id < kRobotsPerTeam; ++id) {
+        const int i = team * kRobotsPerTeam + id;
+        cmds[i] = out[id];
+        const auto& intent = team_state[team].intents[id];
+        if (id == 0 && keeper_motion[team] && obs.robots[i].valid &&
+            (intent.phase == controller::Phase::kGoalkeep ||
+             intent.phase == controller::Phase::kClear)) {
+          cmds[i] = keeper_motion[team]->Drive(obs.robots[i].pose, intent.target);
+        }
+        info.targets[i] = team_state[team].intents[id].target;
+        info.phases[i] = controller::PhaseName(team_state[team].intents[id].phase);
+      }
+    }
+    for (int i = 0; i < kNumRobots; ++i) {
+      if (goto_target[i] && obs.robots[i].valid) {
+        cmds[i] = goto_motion[i]->Drive(obs.robots[i].pose, *goto_target[i]);
+        info.targets[i] = *goto_target[i];
+        info.phases[i] = "goto";
+      } else if (goto_target[i]) {
+        cmds[i] = {};
+      }
+      if (!w.robots[i].active) cmds[i] = {};
+    }
+    info.commands = cmds;
+    queue.Push(tick + latency, cmds);
+    shots.OnFrame(w, t);
+    ++res.frames;
+
+    if (observer) {
+      if (want_frames && !overlay.empty()) {
+        // Predicted ball and each robot's target on top of the pipeline's overlay.
+        const auto& cal = vis->pipeline.calibration();
+        if (obs.ball.valid) {
+          cv::circle(overlay, cal.WorldToImage({obs.ball.pos.x, obs.ball.pos.y, ball_r}), 4,
+                     cv::Scalar(255, 0, 255), 1, cv::LINE_AA);
+        }
+        for (int i = 0; i < kNumRobots; ++i) {
+          if (!w.robots[i].active) continue;
+          const cv::Point2d tp = cal.WorldToImage({info.targets[i].x, info.targets[i].y, 0.0});
+          cv::drawMarker(overlay, tp, cv::Scalar(0, 255, 0), cv::MARKER_TILTED_CROSS, 8, 1);
+          if (info.robots_measured[i] && info.phases[i]) {
+            const cv::Point2d rp = cal.WorldToImage(
+                {info.robots_measured[i]->x, info.robots_measured[i]->y, cfg.sim.robot.size_m});
+            cv::putText(overlay, info.phases[i], rp + cv::Point2d(8, -8), cv::FONT_HERSHEY_SIMPLEX,
+                        0.33, cv::Scalar(200, 255, 200), 1, cv::LINE_AA);
+          }
+        }
+        info.frame = &overlay;
+      }
+      observer->OnFrame(info);
+    }
+
+    // 5. Physics: one period of 1 ms ticks with the commands in force.
+    for (std::int64_t k = 0; k < period && w.tick < end_tick; ++k) {
+      const Vec2 ball_before = w.ball.pos;
+      const sim::StepEvents ev = sim.Step(queue.At(w.tick));
+      const double te = TickToSeconds(w.tick);
+      if (ev.goal_for) {
+        res.goals.push_back({te, *ev.goal_for, ball_before});
+        shots.OnGoal(*ev.goal_for, te);
+        if (observer) observer->OnGoal(te, *ev.goal_for, ball_before);
+      }
+      if (ev.kickoff || ev.half_time) {
+        ++res.kickoffs;
+        restart(te, true);
+      } else if (ev.free_ball) {
+        ++res.free_balls;
+        restart(te, false);
+      }
+    }
+  }
+
+  res.home.goals = w.score.yellow;
+  res.away.goals = w.score.blue;
+  for (TeamResult* tr : {&res.home, &res.away}) {
+    const TeamCounters& c = shots.team(tr->color);
+    tr->shots = c.shots;
+    tr->shots_on_target = c.shots_on_target;
+    tr->time_to_first_shot_s = c.first_shot_s;
+    tr->possession = shots.Possession(tr->color);
+  }
+  res.vision.ball_mm = Summarize(ball_err);
+  res.vision.robot_mm = Summarize(robot_err);
+  res.vision.heading_deg = Summarize(heading_err);
+  if (processed > 0) {
+    res.vision.ball_found_rate = static_cast<double>(ball_found) / processed;
+    res.vision.window_hit_rate = vision_mode ? static_cast<double>(window_hits) / processed : 0.0;
+  }
+  res.predictor_mm = Summarize(pred_err);
+  res.final_hash = Hash(w);
+  res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  res.realtime_factor = res.wall_s > 0 ? o.duration_s / res.wall_s : 0.0;
+  res.vision_ms_mean = processed > 0 && vision_mode ? vision_ms / processed : 0.0;
+  return res;
+}
+
+}  // namespace sb::match

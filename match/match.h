@@ -1,0 +1,52 @@
+#pragma once
+// The closed loop: sim -> camera -> vision -> predictor -> controller -> sim,
+// every T = 35 ms, with an actuation latency. One call runs one match.
+
+#include <cstdint>
+#include <string>
+
+#include "controller/motion.h"
+#include "controller/strategy.h"
+#include "match/observer.h"
+#include "match/options.h"
+#include "match/result.h"
+#include "sim/camera/renderer.h"
+#include "sim/sim.h"
+#include "vision/detections.h"
+#include "vision/predict/ball_filter.h"
+
+namespace sb::match {
+
+/// Seed streams derived from a match seed (Derive(seed, stream)).
+enum SeedStream : std::uint64_t {
+  kSimStream = 1,     ///< the physics world
+  kCameraStream = 2,  ///< camera noise, flicker, drops
+  kNoiseStream = 3,   ///< truth-mode measurement noise
+};
+
+/// Every module's configuration for one match, consistent with each other
+/// (one field geometry, one period). Build with BuildMatchConfig.
+struct MatchConfig {
+  MatchOptions options;                 ///< match-level options
+  sim::SimConfig sim;                   ///< physics and referee
+  camera::CameraConfig camera;          ///< renderer (vision mode)
+  vision::VisionConfig vision;          ///< vision pipeline (vision mode)
+  predict::PredictorConfig predictor;   ///< ball predictor
+  controller::StrategyConfig strategy;  ///< both teams' strategy
+  controller::MotionLimits limits;      ///< motion controller limits
+  std::string fll_path;                 ///< fuzzy rule base ("" = shipped one)
+};
+
+/// Defaults of every module with the options applied (camera overrides,
+/// referee timing, period, latency). Throws std::invalid_argument on bad options.
+MatchConfig BuildMatchConfig(const MatchOptions& options);
+
+/// The world at the start of the match (kickoff or the scenario's placement).
+WorldState InitialWorld(const MatchConfig& config);
+
+/// Runs one match to its end. Deterministic in (config, seed) except the timing
+/// fields of the result. `observer` (optional) sees every frame.
+MatchResult RunMatch(const MatchConfig& config, std::uint64_t seed,
+                     MatchObserver* observer = nullptr);
+
+}  // namespace sb::match

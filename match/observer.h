@@ -1,0 +1,82 @@
+#pragma once
+// Hooks into the loop for logs, plots, videos and scenario checks. Only plain
+// data crosses this boundary, so observers need no module headers.
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "common/types.h"
+#include "common/world_state.h"
+
+namespace sb::match {
+
+/// What the loop knows at one control frame (after vision, prediction and control).
+struct FrameInfo {
+  std::int64_t tick = 0;              ///< capture tick
+  double time_s = 0.0;                ///< capture time
+  const WorldState* truth = nullptr;  ///< ground truth at the capture tick
+  bool measured = false;              ///< a frame was processed (not dropped)
+  std::optional<Vec2> ball_measured;  ///< vision / noisy-truth ball
+  std::array<std::optional<Pose2>, kNumRobots> robots_measured;  ///< per RobotIndex
+  BallState ball_estimate;                                       ///< predictor estimate at time_s
+  Vec2 ball_predicted;                                           ///< predictor at time_s + latency
+  std::vector<Vec2> ball_forecast;                  ///< forecast points from ball_predicted
+  std::array<Pose2, kNumRobots> targets{};          ///< each robot's current target pose
+  std::array<const char*, kNumRobots> phases{};     ///< skill phase names
+  std::array<WheelCommand, kNumRobots> commands{};  ///< commands issued this frame
+  const cv::Mat* frame = nullptr;                   ///< camera frame with overlay (vision
+                                                    ///< mode, only when WantsFrames())
+};
+
+/// Receives the loop's frames and events; every method is optional.
+class MatchObserver {
+ public:
+  virtual ~MatchObserver() = default;
+  /// True when the observer needs camera frames with the overlay drawn.
+  virtual bool WantsFrames() const { return false; }
+  /// Once per control frame.
+  virtual void OnFrame(const FrameInfo& /*info*/) {}
+  /// A goal was counted at `time_s` (ball position just before the restart).
+  virtual void OnGoal(double /*time_s*/, TeamColor /*scorer*/, Vec2 /*ball*/) {}
+  /// The referee restarted play (kickoff or free ball).
+  virtual void OnRestart(double /*time_s*/, bool /*kickoff*/) {}
+};
+
+/// Forwards to several observers.
+class ObserverList : public MatchObserver {
+ public:
+  /// Adds an observer (not owned; null ignored).
+  void Add(MatchObserver* o) {
+    if (o) list_.push_back(o);
+  }
+  /// Any wants frames.
+  bool WantsFrames() const override {
+    for (auto* o : list_) {
+      if (o->WantsFrames()) return true;
+    }
+    return false;
+  }
+  /// Forwards.
+  void OnFrame(const FrameInfo& info) override {
+    for (auto* o : list_) o->OnFrame(info);
+  }
+  /// Forwards.
+  void OnGoal(double t, TeamColor c, Vec2 b) override {
+    for (auto* o : list_) o->OnGoal(t, c, b);
+  }
+  /// Forwards.
+  void OnRestart(double t, bool k) override {
+    for (auto* o : list_) o->OnRestart(t, k);
+  }
+  /// True when empty.
+  bool empty() const { return list_.empty(); }
+
+ private:
+  std::vector<MatchObserver*> list_;
+};
+
+}  // namespace sb::match

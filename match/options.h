@@ -1,0 +1,95 @@
+#pragma once
+// Match options as plain data, independent of the other modules' headers:
+// what a scenario or config file can set. BuildMatchConfig (match/match.h)
+// turns them into the modules' configs.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/types.h"
+#include "common/world_state.h"
+
+namespace sb::match {
+
+/// Where the brains' observations come from.
+enum class Mode {
+  kVision,  ///< rendered camera frames -> vision pipeline -> predictor
+  kTruth,   ///< ground truth (optionally noised) -> predictor; no rendering
+};
+
+/// "vision" or "truth".
+const char* ModeName(Mode m);
+/// Parses "vision" / "truth"; throws std::invalid_argument otherwise.
+Mode ParseMode(const std::string& s);
+
+/// Overrides of the camera's imperfections and pose (unset = renderer default).
+struct CameraOverrides {
+  std::optional<double> noise_sigma;  ///< Gaussian pixel noise (renderer units)
+  std::optional<double> vignetting;   ///< uneven lighting strength
+  std::optional<double> flicker;      ///< per-frame brightness flicker
+  std::optional<double> exposure_s;   ///< motion-blur exposure
+  std::optional<double> drop_rate;    ///< probability a frame is dropped
+  std::optional<double> tilt_deg;     ///< camera pitch about world x
+  std::optional<double> k1;           ///< radial distortion k1
+};
+
+/// Noise added to ground truth in truth mode (per frame, independent). The
+/// defaults stand for a good vision system (~1 mm, 0.5 deg) and make matches
+/// depend on the seed (the physics itself has no random element).
+struct TruthNoise {
+  double pos_sigma_m = 0.001;               ///< ball and robot position noise
+  double heading_sigma_rad = 0.0087266463;  ///< robot heading noise (0.5 degrees)
+  double drop_rate = 0.0;                   ///< probability a frame yields no measurement
+};
+
+/// One robot's starting placement in a scenario.
+struct RobotSetup {
+  RobotId id;                             ///< which robot
+  bool active = true;                     ///< on the pitch
+  Pose2 pose;                             ///< start pose
+  Twist twist;                            ///< start velocity
+  std::optional<Pose2> goto_target;       ///< drive straight to this pose with the motion
+                                          ///< controller instead of playing the strategy
+  std::optional<std::string> controller;  ///< motion controller override for this robot
+};
+
+/// How the world starts.
+struct InitialState {
+  bool kickoff = true;                          ///< VSSS kickoff placement (then the overrides)
+  TeamColor kicking_team = TeamColor::kYellow;  ///< who kicks off
+  bool explicit_robots = false;                 ///< true: robots not listed are inactive
+  std::vector<RobotSetup> robots;               ///< placements (override the kickoff ones)
+  std::optional<BallState> ball;                ///< ball placement (overrides the kickoff one)
+};
+
+/// Everything a match needs that is not a module default.
+struct MatchOptions {
+  Mode mode = Mode::kVision;                     ///< observation source
+  double duration_s = 300.0;                     ///< game length
+  std::string yellow_controller = "fuzzy";       ///< yellow motion controller (home)
+  std::string blue_controller = "proportional";  ///< blue motion controller (away)
+  /// Ablation: the goalkeeper (id 0) of a team driven by this controller instead of the
+  /// team's, while it keeps goal or clears (unset = the team's controller).
+  std::optional<std::string> yellow_keeper_controller;
+  std::optional<std::string> blue_keeper_controller;  ///< as yellow_keeper_controller
+  int period_ms = 35;                                 ///< control / camera period T (ticks)
+  int latency_ms = 35;                                ///< actuation latency (default one frame)
+  std::string predictor = "kalman";                   ///< "kalman" | "gh"
+  std::string calib_model = "camera";                 ///< "bilinear" | "homography" | "camera"
+  CameraOverrides camera;                             ///< renderer overrides (vision mode)
+  TruthNoise truth_noise;                             ///< truth-mode noise
+  bool referee = true;                                ///< goals, kickoff, free ball
+  bool two_halves = true;                             ///< halves of duration/2
+  bool switch_sides_at_half = false;                  ///< teams swap goals at half time
+  std::optional<double> stuck_s;    ///< free ball after the ball is stuck this long
+  bool yellow_defends_left = true;  ///< yellow's goal is at x < 0
+  int forecast_steps = 30;          ///< ball forecast points per observation
+  InitialState initial;             ///< start placement
+};
+
+/// Throws std::invalid_argument naming the first bad field.
+void Validate(const MatchOptions& o);
+
+}  // namespace sb::match

@@ -1,0 +1,89 @@
+#pragma once
+// Per-match results as plain data, and their JSON form (one JSONL line per
+// match in a benchmark). Everything except the timing fields is a pure
+// function of the configuration and the seed.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "common/types.h"
+#include "match/options.h"
+
+namespace sb::match {
+
+/// Error statistics of a set of samples (millimetres or degrees).
+struct ErrorStats {
+  int n = 0;          ///< samples
+  double rmse = 0.0;  ///< root mean square
+  double p95 = 0.0;   ///< 95th percentile
+  double max = 0.0;   ///< largest sample
+};
+
+/// ErrorStats of the samples (all zero when empty).
+ErrorStats Summarize(const std::vector<double>& samples);
+
+/// One team's figures in a match.
+struct TeamResult {
+  std::string controller;                      ///< motion controller name
+  TeamColor color = TeamColor::kYellow;        ///< team colour
+  int attack_sign = +1;                        ///< +1 attacks the +x goal at kickoff
+  int goals = 0;                               ///< goals scored
+  int shots = 0;                               ///< touches sending the ball at the goal line
+  int shots_on_target = 0;                     ///< of which aimed inside the goal mouth
+  std::optional<double> time_to_first_shot_s;  ///< simulated time of the first shot
+  double possession = 0.0;                     ///< share of frames this team was nearest the ball
+};
+
+/// Vision figures (vision mode; in truth mode only the counters are set).
+struct VisionMetrics {
+  ErrorStats ball_mm;            ///< detected vs true ball centre
+  ErrorStats robot_mm;           ///< detected vs true robot centres
+  ErrorStats heading_deg;        ///< detected vs true headings
+  double ball_found_rate = 0.0;  ///< frames with a ball detection / frames processed
+  double window_hit_rate = 0.0;  ///< frames found in the dynamic window / frames processed
+  int frames_dropped = 0;        ///< frames the camera dropped
+};
+
+/// A goal, for logs and plots.
+struct GoalEvent {
+  double time_s = 0.0;                    ///< when the referee counted it
+  TeamColor scorer = TeamColor::kYellow;  ///< the team credited
+  Vec2 ball;                              ///< ball position just before the placement
+};
+
+/// Everything one match reports.
+struct MatchResult {
+  std::int64_t index = -1;       ///< match number inside a benchmark (-1: single match)
+  std::uint64_t seed = 0;        ///< the match seed
+  double duration_s = 0.0;       ///< simulated length
+  Mode mode = Mode::kVision;     ///< observation source
+  bool swapped = false;          ///< home defended the right goal / away kicked off
+  TeamResult home;               ///< home team (yellow)
+  TeamResult away;               ///< away team (blue)
+  int frames = 0;                ///< control frames run
+  int kickoffs = 0;              ///< kickoff placements after goals
+  int free_balls = 0;            ///< free-ball placements
+  VisionMetrics vision;          ///< vision errors
+  ErrorStats predictor_mm;       ///< predicted ball (at now + latency) vs truth then
+  std::vector<GoalEvent> goals;  ///< every goal
+  std::uint64_t final_hash = 0;  ///< Hash() of the final world state
+  double wall_s = 0.0;           ///< wall time (not deterministic)
+  double realtime_factor = 0.0;  ///< duration / wall time (not deterministic)
+  double vision_ms_mean = 0.0;   ///< mean vision time per frame (not deterministic)
+};
+
+/// JSON object of a result; with timing=false the wall-clock fields are left out
+/// (so two runs with the same seed give identical text).
+nlohmann::ordered_json ToJson(const MatchResult& r, bool timing = true);
+
+/// Reads a result back from ToJson's form; throws std::invalid_argument on a bad record.
+MatchResult ResultFromJson(const nlohmann::ordered_json& j);
+
+/// A short human summary (a few lines).
+std::string HumanSummary(const MatchResult& r);
+
+}  // namespace sb::match

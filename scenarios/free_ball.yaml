@@ -1,0 +1,11 @@
+# A ball nobody plays: the referee calls a free ball after the stuck time and
+# places it on a free-ball mark; the attacker then plays it.
+description: ball resting in the far corner area out of reach, free ball after 2 s
+seed: 21
+duration_s: 6
+referee: {two_halves: false, stuck_s: 2}
+ball: {pos: [0.55, -0.50]}
+robots:
+  - {robot: yellow0, pose: [-0.70, 0.0, 90]}
+expect:
+  free_ball_within_s: 2.5

@@ -1,0 +1,12 @@
+# A third of the frames never arrive: the predictor coasts through the gaps.
+description: vision mode with 30 % dropped frames, rolling ball intercept
+seed: 27
+mode: vision
+duration_s: 10
+referee: {two_halves: false}
+camera: {drop_rate: 0.3}
+ball: {pos: [0.25, -0.40], vel: [0.0, 0.50]}
+robots:
+  - {robot: yellow1, pose: [-0.30, 0.0, 0]}
+expect:
+  goal_within_s: 9

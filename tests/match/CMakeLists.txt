@@ -1,0 +1,37 @@
+# Unit tests of the match module (no renderer needed except match_test).
+sb_add_test(match_unit_test
+  SOURCES stats_test.cc latency_queue_test.cc summary_test.cc scenario_test.cc metrics_test.cc
+          trajectory_test.cc
+  LIBS sb::match LABELS match)
+sb_add_test(match_loop_test SOURCES match_test.cc LIBS sb::match LABELS match)
+
+# Scenario regression tests, run through the CLI as a user would.
+# scenario.<name>.<controller>; files listing the controller in expect_fail_with
+# pass only when the expectations are NOT met (checked by `soccerbench scenario`).
+set(SB_SCENARIOS_BOTH
+  static_shot_right static_shot_left static_shot_wing rolling_intercept facing_away
+  turn_in_place wall_bounce shot_around_goalkeeper goalkeeper_save ball_in_corner
+  extra_latency truth_noise vision_static_shot vision_heavy_noise vision_dropped_frames
+  vision_tilted_camera)
+set(SB_SCENARIOS_ONE kickoff free_ball robots_colliding head_on_goto)
+foreach(name ${SB_SCENARIOS_BOTH})
+  foreach(c fuzzy proportional)
+    add_test(NAME scenario.${name}.${c}
+             COMMAND soccerbench scenario ${PROJECT_SOURCE_DIR}/scenarios/${name}.yaml --controller ${c})
+    set_tests_properties(scenario.${name}.${c} PROPERTIES LABELS "match;scenario" TIMEOUT 120)
+  endforeach()
+endforeach()
+foreach(name ${SB_SCENARIOS_ONE})
+  add_test(NAME scenario.${name}.fuzzy
+           COMMAND soccerbench scenario ${PROJECT_SOURCE_DIR}/scenarios/${name}.yaml --controller fuzzy)
+  set_tests_properties(scenario.${name}.fuzzy PROPERTIES LABELS "match;scenario" TIMEOUT 120)
+endforeach()
+
+add_test(NAME match.shard_merge COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/shard_merge_test.sh $<TARGET_FILE:soccerbench>)
+add_test(NAME match.determinism.truth
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/determinism_test.sh $<TARGET_FILE:soccerbench> truth 20)
+add_test(NAME match.determinism.vision
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/determinism_test.sh $<TARGET_FILE:soccerbench> vision 5)
+add_test(NAME match.cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:soccerbench> ${PROJECT_SOURCE_DIR})
+set_tests_properties(match.shard_merge match.determinism.truth match.determinism.vision match.cli
+                     PROPERTIES LABELS "match" TIMEOUT 180)
