@@ -60,4 +60,22 @@ std::vector<Vec2> Forecast(const BallPredictor& predictor, double t0_s, double d
   return out;
 }
 
+Admission AdmitUpdate(const std::optional<Vec2>& measurement, double time_s, bool initialized,
+                      double last_time_s, PredictorStats* stats) {
+  ++stats->updates;
+  if (!std::isfinite(time_s) || (initialized && time_s < last_time_s)) {
+    ++stats->bad_time;
+    return Admission::kIgnore;
+  }
+  const bool have = measurement.has_value() && Finite(*measurement);
+  if (measurement && !have) ++stats->nan_rejected;
+  if (!measurement) ++stats->missed;
+  if (!initialized) {
+    if (!have) return Admission::kIgnore;
+    ++stats->accepted;
+    return Admission::kInitialize;
+  }
+  return have ? Admission::kFuse : Admission::kPredictOnly;
+}
+
 }  // namespace sb::predict

@@ -8,6 +8,7 @@
 // input. Both roll their estimate forward with RollBall (deceleration until
 // rest, wall bounces), so PredictAt(now + actuation delay) compensates latency.
 
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <string>
@@ -65,6 +66,22 @@ struct PredictorStats {
   /// Exact equality.
   bool operator==(const PredictorStats&) const = default;
 };
+
+/// What an Update() call may do with its input (shared by the filters).
+enum class Admission {
+  kIgnore,       ///< bad time, or no usable measurement before the first one
+  kInitialize,   ///< the first usable measurement: start the filter on it
+  kPredictOnly,  ///< no usable measurement (missed frame or NaN): roll forward
+  kFuse,         ///< a finite measurement for a running filter
+};
+
+/// Counts the call in *stats and classifies it: NaN time or time going backwards
+/// is ignored, a NaN measurement counts as a missed frame.
+Admission AdmitUpdate(const std::optional<Vec2>& measurement, double time_s, bool initialized,
+                      double last_time_s, PredictorStats* stats);
+
+/// True when both coordinates are finite.
+inline bool Finite(Vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
 
 /// A ball state estimator + predictor fed with time-stamped measurements.
 class BallPredictor {

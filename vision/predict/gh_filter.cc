@@ -5,12 +5,6 @@
 #include <limits>
 
 namespace sb::predict {
-namespace {
-
-bool Finite(Vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
-
-}  // namespace
-
 GhGains ExpandingMemoryGains(int n) {
   const double k = std::max(0, n);
   const double den = (k + 2.0) * (k + 1.0);
@@ -69,21 +63,13 @@ BallState GhBallFilter::PredictState(double dt_s) const {
 }
 
 void GhBallFilter::Update(std::optional<Vec2> measurement, double time_s) {
-  ++stats_.updates;
-  if (!std::isfinite(time_s) || (initialized_ && time_s < t_last_)) {
-    ++stats_.bad_time;
+  const Admission admit = AdmitUpdate(measurement, time_s, initialized_, t_last_, &stats_);
+  if (admit == Admission::kIgnore) return;
+  if (admit == Admission::kInitialize) {
+    Initialize(*measurement, time_s);
     return;
   }
-  const bool have = measurement.has_value() && Finite(*measurement);
-  if (measurement && !have) ++stats_.nan_rejected;
-  if (!measurement) ++stats_.missed;
-  if (!initialized_) {
-    if (have) {
-      Initialize(*measurement, time_s);
-      ++stats_.accepted;
-    }
-    return;
-  }
+  const bool have = admit == Admission::kFuse;
   const double dt = time_s - t_last_;
   const BallState pred = PredictState(dt);
   if (!have) {  // predict only

@@ -7,8 +7,6 @@
 namespace sb::predict {
 namespace {
 
-bool Finite(Vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
-
 using Matrix4 = KalmanBallFilter::Matrix4;
 
 // White-noise-acceleration (piecewise constant) process noise over dt for accel variance q.
@@ -77,21 +75,13 @@ void KalmanBallFilter::Predict(double dt) {
 }
 
 void KalmanBallFilter::Update(std::optional<Vec2> measurement, double time_s) {
-  ++stats_.updates;
-  if (!std::isfinite(time_s) || (initialized_ && time_s < t_last_)) {
-    ++stats_.bad_time;
+  const Admission admit = AdmitUpdate(measurement, time_s, initialized_, t_last_, &stats_);
+  if (admit == Admission::kIgnore) return;
+  if (admit == Admission::kInitialize) {
+    Initialize(*measurement, time_s);
     return;
   }
-  const bool have = measurement.has_value() && Finite(*measurement);
-  if (measurement && !have) ++stats_.nan_rejected;
-  if (!measurement) ++stats_.missed;
-  if (!initialized_) {
-    if (have) {
-      Initialize(*measurement, time_s);
-      ++stats_.accepted;
-    }
-    return;
-  }
+  const bool have = admit == Admission::kFuse;
   const double dt = time_s - t_last_;
   const Vector4 x_before = x_;
   const Matrix4 p_before = p_;
