@@ -44,6 +44,19 @@ if(SB_WITH_OSMESA)
   pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 endif()
 
+# Adds the per-module subfolders of the current folder (tests/, benchmarks/);
+# the camera's only when it is built.
+function(sb_add_module_subdirs)
+  foreach(module IN LISTS ARGN)
+    if(module STREQUAL "camera" AND NOT SB_WITH_OSMESA)
+      continue()
+    endif()
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+      add_subdirectory(${module})
+    endif()
+  endforeach()
+endfunction()
+
 add_subdirectory(common)
 add_subdirectory(sim)
 if(SB_WITH_OSMESA)

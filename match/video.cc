@@ -55,6 +55,7 @@ VideoRecorder::~VideoRecorder() {
 }
 
 void VideoRecorder::OnFrame(const FrameInfo& info) {
+  if (info.time_s < t0_s_ || info.time_s > t1_s_) return;
   cv::Mat img;
   if (!schematic_ && info.frame && !info.frame->empty()) {
     img = info.frame->clone();

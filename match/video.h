@@ -29,6 +29,11 @@ class VideoRecorder : public MatchObserver {
   bool WantsFrames() const override { return true; }
   /// Writes one frame.
   void OnFrame(const FrameInfo& info) override;
+  /// Records only frames captured in [t0_s, t1_s] (default: the whole match).
+  void SetTimeRange(double t0_s, double t1_s) {
+    t0_s_ = t0_s;
+    t1_s_ = t1_s;
+  }
   /// Finishes the file and moves it into place.
   void Close();
   /// Frames written.
@@ -45,6 +50,7 @@ class VideoRecorder : public MatchObserver {
   cv::VideoWriter writer_;
   int frames_ = 0;
   bool closed_ = false;
+  double t0_s_ = -1e300, t1_s_ = 1e300;
 };
 
 }  // namespace sb::match

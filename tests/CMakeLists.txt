@@ -10,14 +10,7 @@ function(sb_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()
 
-foreach(module common sim camera vision predict controller match tools)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
-    if(module STREQUAL "camera" AND NOT SB_WITH_OSMESA)
-      continue()
-    endif()
-    add_subdirectory(${module})
-  endif()
-endforeach()
+sb_add_module_subdirs(common sim camera vision predict controller match tools)
 
 # The tree follows .clang-format.
 find_program(SB_CLANG_FORMAT clang-format)

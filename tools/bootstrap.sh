@@ -54,8 +54,18 @@ case "$what" in
   match)
     build
     mkdir -p out
-    "build/$preset/tools/soccerbench" match --home fuzzy --away proportional --mode vision \
-      --plot out/orbit.png --record out/match.avi --json "$@" | tee out/match.json
+    # The whole match is played and plotted; the video keeps 20 s (two goals of seed 1).
+    # JSON to a temporary first, so a failed run leaves no half-written summary.
+    if "build/$preset/tools/soccerbench" match --home fuzzy --away proportional --mode vision \
+      --plot out/orbit.png --record out/match.avi --record-range 180:200 --json "$@" \
+      > out/.match.json.tmp; then
+      mv out/.match.json.tmp out/match.json
+      cat out/match.json
+    else
+      rc=$?
+      rm -f out/.match.json.tmp
+      exit "$rc"
+    fi
     echo "bootstrap: wrote out/match.json, out/orbit.png, out/match.avi" >&2
     ;;
   test)

@@ -2,6 +2,9 @@
 // log, orbit plot and video.
 #include <iostream>
 #include <memory>
+#include <stdexcept>
+#include <string>
+#include <utility>
 
 #include "match/match.h"
 #include "match/scenario.h"
@@ -19,7 +22,7 @@ struct MatchArgs {
   int latency_ms = 35;
   std::string predictor = "kalman", calibration = "camera";
   bool json = false;
-  std::string log, plot, record, config, plot_range;
+  std::string log, plot, record, config, plot_range, record_range;
 };
 
 }  // namespace
@@ -48,6 +51,7 @@ void AddMatchCommand(CLI::App& app, Handler* run) {
   c->add_option("--plot", args->plot, "orbit plot PNG (the paper's Figure 5)");
   c->add_option("--plot-range", args->plot_range, "plot only t0:t1 seconds");
   c->add_option("--record", args->record, "video of the frames with overlay (.avi MJPG, .mp4)");
+  c->add_option("--record-range", args->record_range, "record only t0:t1 seconds");
   c->add_option("--config", args->config, "YAML match config (scenario schema, no expect)");
   c->callback([=] {
     *run = [=]() -> int {
@@ -68,17 +72,21 @@ void AddMatchCommand(CLI::App& app, Handler* run) {
       if (args->config.empty() || o_cal->count()) opt.calib_model = args->calibration;
       const match::MatchConfig cfg = match::BuildMatchConfig(opt);
 
-      double t0 = 0.0, t1 = 1e300;
-      if (!args->plot_range.empty()) {
-        const auto colon = args->plot_range.find(':');
+      // "t0:t1" in seconds; the whole match when empty.
+      auto parse_range = [](const std::string& text, const char* flag) {
+        std::pair<double, double> r{0.0, 1e300};
+        if (text.empty()) return r;
+        const auto colon = text.find(':');
         try {
           if (colon == std::string::npos) throw std::invalid_argument("");
-          t0 = std::stod(args->plot_range.substr(0, colon));
-          t1 = std::stod(args->plot_range.substr(colon + 1));
+          r = {std::stod(text.substr(0, colon)), std::stod(text.substr(colon + 1))};
         } catch (const std::exception&) {
-          throw std::invalid_argument("--plot-range: expected t0:t1 in seconds");
+          throw std::invalid_argument(std::string(flag) + ": expected t0:t1 in seconds");
         }
-      }
+        return r;
+      };
+      const auto [t0, t1] = parse_range(args->plot_range, "--plot-range");
+      const auto [r0, r1] = parse_range(args->record_range, "--record-range");
       match::ObserverList observers;
       std::unique_ptr<match::TrajectoryRecorder> traj;
       if (!args->log.empty() || !args->plot.empty()) {
@@ -92,6 +100,7 @@ void AddMatchCommand(CLI::App& app, Handler* run) {
                                   : cv::Size();
         video = std::make_unique<match::VideoRecorder>(args->record, size, cfg.sim.field,
                                                        cfg.sim.robot, 1000.0 / opt.period_ms);
+        video->SetTimeRange(r0, r1);
         observers.Add(video.get());
       }
       const match::MatchResult r =

@@ -6,16 +6,12 @@ sb_add_test(vision_test
   LIBS sb::vision sb_vision_testing
   LABELS vision)
 
-# Ground truth from the renderer and the simulator (when both are built).
-if(TARGET sb_camera AND TARGET sb_sim)
-  get_target_property(_sb_cam_type sb_camera TYPE)
-  get_target_property(_sb_sim_type sb_sim TYPE)
-  if(NOT _sb_cam_type STREQUAL "INTERFACE_LIBRARY" AND NOT _sb_sim_type STREQUAL "INTERFACE_LIBRARY")
-    sb_add_test(vision_render_test
-      SOURCES render_truth_test.cc
-      LIBS sb::vision sb::camera sb::sim
-      LABELS vision)
-  endif()
+# Ground truth from the renderer and the simulator.
+if(SB_WITH_OSMESA)
+  sb_add_test(vision_render_test
+    SOURCES render_truth_test.cc
+    LIBS sb::vision sb::camera sb::sim
+    LABELS vision)
 endif()
 
 # The vision file readers (match/vision_io.cc) built on their own, so these
