@@ -39,12 +39,13 @@ preset=release
 [ "${CI:-}" = "true" ] && preset=ci
 jobs="$(nproc 2>/dev/null || echo 2)"
 
+# build [target]: configure once, then build incrementally (everything by default).
 build() {
   install_missing
   if [ ! -f "build/$preset/CMakeCache.txt" ]; then
     cmake --preset "$preset" >&2
   fi
-  cmake --build "build/$preset" -j"$jobs" >&2
+  cmake --build "build/$preset" -j"$jobs" ${1:+--target "$1"} >&2
 }
 
 case "$what" in
@@ -52,7 +53,7 @@ case "$what" in
     build
     ;;
   match)
-    build
+    build soccerbench
     mkdir -p out
     # The whole match is played and plotted; the video keeps 20 s (two goals of seed 1).
     # JSON to a temporary first, so a failed run leaves no half-written summary.
