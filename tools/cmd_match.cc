@@ -30,6 +30,8 @@ struct MatchArgs {
 void AddMatchCommand(CLI::App& app, Handler* run) {
   auto args = std::make_shared<MatchArgs>();
   CLI::App* c = app.add_subcommand("match", "Play one match (home = yellow) and report it");
+  // A repeated option takes its last value, so the bootstrap's defaults can be overridden.
+  c->option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   auto* o_home =
       c->add_option("--home", args->home, "home (yellow) controller: fuzzy | proportional")
           ->check(CLI::IsMember({"fuzzy", "proportional"}));

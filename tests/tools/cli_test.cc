@@ -95,6 +95,13 @@ TEST_F(Cli, RenderRefusesAScenarioWithAnUnknownKey) {
   EXPECT_EQ(FileCount(), 1);
 }
 
+TEST_F(Cli, MatchTakesTheLastOfARepeatedOption) {
+  // The bootstrap passes defaults that a user's extra arguments override.
+  std::string out, err;
+  ASSERT_EQ(Run("match --mode truth --duration 1 --seed 2 --seed 3 --json", &out, &err), 0) << err;
+  EXPECT_EQ(json::parse(out).at("seed"), 3);
+}
+
 TEST_F(Cli, UnknownSubcommandOrOptionIsAUsageError) {
   std::string out, err;
   EXPECT_NE(Run("fly", &out, &err), 0);
