@@ -1,6 +1,7 @@
 #include "vision/predict/ball_filter.h"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "vision/predict/gh_filter.h"
@@ -76,6 +77,19 @@ Admission AdmitUpdate(const std::optional<Vec2>& measurement, double time_s, boo
     return Admission::kInitialize;
   }
   return have ? Admission::kFuse : Admission::kPredictOnly;
+}
+
+BallState RollEstimate(const BallState& estimate, double last_time_s, double time_s,
+                       const PredictorConfig& config) {
+  if (!std::isfinite(time_s) || time_s <= last_time_s) return estimate;
+  return RollBall(estimate, time_s - last_time_s, config.field, config.ball);
+}
+
+double EstimateTimeToReach(const BallState& estimate, Vec2 point, double radius_m,
+                           const PredictorConfig& config) {
+  if (!Finite(point) || !std::isfinite(radius_m)) return std::numeric_limits<double>::infinity();
+  return TimeToReachRolling(estimate, point, radius_m, config.field, config.ball,
+                            config.max_horizon_s);
 }
 
 }  // namespace sb::predict

@@ -80,6 +80,15 @@ enum class Admission {
 Admission AdmitUpdate(const std::optional<Vec2>& measurement, double time_s, bool initialized,
                       double last_time_s, PredictorStats* stats);
 
+/// PredictAt shared by the filters: rolls `estimate` (made at `last_time_s`) on to
+/// `time_s` with deceleration and wall bounces; earlier or NaN times give the estimate.
+BallState RollEstimate(const BallState& estimate, double last_time_s, double time_s,
+                       const PredictorConfig& config);
+
+/// TimeToReach shared by the filters: +inf for a non-finite point or radius.
+double EstimateTimeToReach(const BallState& estimate, Vec2 point, double radius_m,
+                           const PredictorConfig& config);
+
 /// True when both coordinates are finite.
 inline bool Finite(Vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
 

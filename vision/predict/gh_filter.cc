@@ -117,16 +117,12 @@ BallState GhBallFilter::Estimate() const {
 
 BallState GhBallFilter::PredictAt(double time_s) const {
   if (!initialized_) return {};
-  if (!std::isfinite(time_s) || time_s <= t_last_) return Estimate();
-  return RollBall(Estimate(), time_s - t_last_, config_.field, config_.ball);
+  return RollEstimate(Estimate(), t_last_, time_s, config_);
 }
 
 double GhBallFilter::TimeToReach(Vec2 point, double radius_m) const {
-  if (!initialized_ || !Finite(point) || !std::isfinite(radius_m)) {
-    return std::numeric_limits<double>::infinity();
-  }
-  return TimeToReachRolling(Estimate(), point, radius_m, config_.field, config_.ball,
-                            config_.max_horizon_s);
+  if (!initialized_) return std::numeric_limits<double>::infinity();
+  return EstimateTimeToReach(Estimate(), point, radius_m, config_);
 }
 
 }  // namespace sb::predict
