@@ -1,6 +1,7 @@
 add_library(sb_common
   angle.cc
   rng.cc
+  stats.cc
   world_state.cc
 )
 add_library(sb::common ALIAS sb_common)

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "common/choice.h"
+
 namespace sb {
 
 /// A 2-D vector in metres (or m/s); deliberately tiny so states stay plain data.
@@ -93,3 +95,10 @@ constexpr RobotId RobotAt(int index) {
 }
 
 }  // namespace sb
+
+/// Names of the team colours ("yellow", "blue").
+template <>
+struct sb::ChoiceTable<sb::TeamColor> {
+  static constexpr std::array<std::pair<TeamColor, const char*>, 2> kNames{
+      {{TeamColor::kYellow, "yellow"}, {TeamColor::kBlue, "blue"}}};
+};

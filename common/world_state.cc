@@ -1,31 +1,11 @@
 #include "common/world_state.h"
 
-#include <bit>
-#include <cstring>
+#include "common/hash.h"
 
 namespace sb {
-namespace {
-
-// FNV-1a over explicit fields, never raw struct bytes (padding is unspecified).
-class Fnv {
- public:
-  void Add(std::uint64_t v) {
-    for (int i = 0; i < 8; ++i) {
-      h_ ^= (v >> (8 * i)) & 0xffu;
-      h_ *= 0x100000001b3ull;
-    }
-  }
-  void Add(double d) { Add(std::bit_cast<std::uint64_t>(d)); }
-  std::uint64_t value() const { return h_; }
-
- private:
-  std::uint64_t h_ = 0xcbf29ce484222325ull;
-};
-
-}  // namespace
 
 std::uint64_t Hash(const WorldState& s) {
-  Fnv f;
+  Fnv1a f;
   f.Add(static_cast<std::uint64_t>(s.tick));
   for (const RobotState& r : s.robots) {
     f.Add(r.pose.x);
@@ -46,6 +26,7 @@ std::uint64_t Hash(const WorldState& s) {
   f.Add(static_cast<std::uint64_t>(s.score.blue));
   f.Add(static_cast<std::uint64_t>(s.half));
   f.Add(static_cast<std::uint64_t>(s.yellow_defends_left));
+  f.Add(static_cast<std::uint64_t>(s.first_kickoff));
   return f.value();
 }
 

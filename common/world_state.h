@@ -43,6 +43,8 @@ struct WorldState {
   Score score;                                  ///< goals so far
   int half = 1;                                 ///< 1 or 2
   bool yellow_defends_left = true;              ///< which goal yellow defends (x < 0)
+  /// Who kicked off the first half; the other team kicks off the second.
+  TeamColor first_kickoff = TeamColor::kYellow;
 
   /// Exact equality of every field.
   bool operator==(const WorldState&) const = default;

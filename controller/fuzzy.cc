@@ -11,8 +11,6 @@
 
 namespace sb::controller {
 
-void RequireFinitePose(const Pose2& p, const char* what);  // motion.cc
-
 namespace {
 
 constexpr std::array<const char*, 3> kTermNames = {"forward", "backward", "turn"};
@@ -174,31 +172,7 @@ FuzzyDetail FuzzyController::Evaluate(const Pose2& robot, const Pose2& target) c
 }
 
 WheelCommand FuzzyController::Drive(const Pose2& robot, const Pose2& target) const {
-  RequireFinitePose(robot, "robot");
-  RequireFinitePose(target, "target");
-  const FuzzyInputs in = Inputs(robot, target);
-  const double max_cmps = 100.0 * limits_.max_wheel_speed_mps;
-  const WheelSpeedsCmps f = ForwardControl(in.distance_cm, in.theta_t_deg, 0.0, gains_, max_cmps);
-  const WheelSpeedsCmps b = BackwardControl(in.distance_cm, in.theta_t_deg, 0.0, gains_, max_cmps);
-  const WheelSpeedsCmps t = TurnControl(0.0, in.theta_r_deg, gains_, max_cmps);
-  WheelSpeedsCmps w;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    left_terms_[0]->setValue(f.left);
-    right_terms_[0]->setValue(f.right);
-    left_terms_[1]->setValue(b.left);
-    right_terms_[1]->setValue(b.right);
-    left_terms_[2]->setValue(t.left);
-    right_terms_[2]->setValue(t.right);
-    distance_->setValue(in.distance_cm);
-    theta_r_->setValue(in.theta_r_deg);
-    theta_t_->setValue(in.theta_t_deg);
-    engine_->process();
-    w = {left_->getValue(), right_->getValue()};
-  }
-  if (!std::isfinite(w.left) || !std::isfinite(w.right)) w = {};
-  w = SaturateKeepRatio(w, max_cmps);
-  return {0.01 * w.left, 0.01 * w.right};  // cm/s -> m/s
+  return Evaluate(robot, target).command;
 }
 
 }  // namespace sb::controller

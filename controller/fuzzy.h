@@ -62,8 +62,8 @@ class FuzzyController : public MotionController {
 
   /// See MotionController::Drive.
   WheelCommand Drive(const Pose2& robot, const Pose2& target) const override;
-  /// "fuzzy".
-  std::string name() const override { return "fuzzy"; }
+  /// ControllerKind::kFuzzy.
+  ControllerKind kind() const override { return ControllerKind::kFuzzy; }
 
   /// Drive() with every intermediate value.
   FuzzyDetail Evaluate(const Pose2& robot, const Pose2& target) const;

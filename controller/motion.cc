@@ -21,9 +21,6 @@ void MotionLimits::Validate() const {
   if (!std::isfinite(max_wheel_speed_mps) || max_wheel_speed_mps <= 0.0) {
     throw std::invalid_argument("MotionLimits.max_wheel_speed_mps: must be finite and > 0");
   }
-  if (!std::isfinite(wheel_track_m) || wheel_track_m <= 0.0) {
-    throw std::invalid_argument("MotionLimits.wheel_track_m: must be finite and > 0");
-  }
 }
 
 std::string DefaultFllPath() { return std::string(SB_CONTROLLER_DIR) + "/fuzzy_shoot.fll"; }
@@ -33,26 +30,27 @@ const std::string& EmbeddedFll() {
   return text;
 }
 
-std::unique_ptr<MotionController> MakeMotionController(const std::string& name,
+std::unique_ptr<MotionController> MakeMotionController(ControllerKind kind,
                                                        const MotionLimits& limits,
                                                        const std::string& fll_path) {
-  return MakeMotionController(name, limits, fll_path, MotionGains{});
+  return MakeMotionController(kind, limits, fll_path, MotionGains{});
 }
 
-std::unique_ptr<MotionController> MakeMotionController(const std::string& name,
+std::unique_ptr<MotionController> MakeMotionController(ControllerKind kind,
                                                        const MotionLimits& limits,
                                                        const std::string& fll_path,
                                                        const MotionGains& gains) {
-  if (name == "proportional") return std::make_unique<ProportionalController>(limits, gains);
-  if (name == "fuzzy") {
-    if (fll_path.empty()) {
-      return std::make_unique<FuzzyController>(limits, gains, EmbeddedFll(),
-                                               "embedded fuzzy_shoot.fll", false);
-    }
-    return FuzzyController::FromFile(limits, gains, fll_path);
+  switch (kind) {
+    case ControllerKind::kProportional:
+      return std::make_unique<ProportionalController>(limits, gains);
+    case ControllerKind::kFuzzy:
+      if (fll_path.empty()) {
+        return std::make_unique<FuzzyController>(limits, gains, EmbeddedFll(),
+                                                 "embedded fuzzy_shoot.fll", false);
+      }
+      return FuzzyController::FromFile(limits, gains, fll_path);
   }
-  throw std::invalid_argument("unknown motion controller '" + name +
-                              "' (expected 'proportional' or 'fuzzy')");
+  throw std::invalid_argument("MakeMotionController: unknown controller kind");
 }
 
 }  // namespace sb::controller

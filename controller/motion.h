@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+#include "common/choice.h"
 #include "common/types.h"
 #include "controller/subcontrollers.h"
 
@@ -14,9 +15,14 @@ namespace sb::controller {
 /// Physical limits the controllers respect.
 struct MotionLimits {
   double max_wheel_speed_mps = 1.2;  ///< top ground speed of a wheel; outputs saturate here
-  double wheel_track_m = 0.065;      ///< distance between the wheels (for callers' kinematics)
   /// Throws std::invalid_argument naming the field if a value is not finite and > 0.
   void Validate() const;
+};
+
+/// The motion controllers of the paper.
+enum class ControllerKind {
+  kFuzzy,         ///< forward / backward / turn blended by the rule base (eqs. 7-16)
+  kProportional,  ///< the "preceding" proportional controller (eq. 2 of section 1)
 };
 
 /// A controller that drives a robot to a posture. Implementations are safe to call from
@@ -27,20 +33,23 @@ class MotionController {
   /// Wheel speeds that move `robot` towards `target` (position and heading). Throws
   /// std::invalid_argument on a non-finite pose.
   virtual WheelCommand Drive(const Pose2& robot, const Pose2& target) const = 0;
-  /// "proportional" or "fuzzy".
-  virtual std::string name() const = 0;
+  /// Which controller this is.
+  virtual ControllerKind kind() const = 0;
 };
 
-/// Controller by name: "proportional" (eq. 2 + final turn) or "fuzzy" (eqs. 7-16 blended by
+/// Throws std::invalid_argument "MotionController::Drive: <what> pose is not finite".
+void RequireFinitePose(const Pose2& p, const char* what);
+
+/// The controller of `kind`: proportional (eq. 2 + final turn) or fuzzy (eqs. 7-16 blended by
 /// the rule base). fll_path: "" = the shipped rule base embedded at build time; otherwise a
-/// FuzzyLite Language file, or a MATLAB .fis file (by extension). Unknown name, missing or
-/// malformed file -> std::invalid_argument naming it.
-std::unique_ptr<MotionController> MakeMotionController(const std::string& name,
+/// FuzzyLite Language file, or a MATLAB .fis file (by extension). A missing or malformed
+/// file -> std::invalid_argument naming it.
+std::unique_ptr<MotionController> MakeMotionController(ControllerKind kind,
                                                        const MotionLimits& limits,
                                                        const std::string& fll_path = "");
 
 /// As above with explicit gains (default-constructed MotionGains are the paper's).
-std::unique_ptr<MotionController> MakeMotionController(const std::string& name,
+std::unique_ptr<MotionController> MakeMotionController(ControllerKind kind,
                                                        const MotionLimits& limits,
                                                        const std::string& fll_path,
                                                        const MotionGains& gains);
@@ -52,3 +61,11 @@ std::string DefaultFllPath();
 const std::string& EmbeddedFll();
 
 }  // namespace sb::controller
+
+/// Names of the controllers ("fuzzy", "proportional").
+template <>
+struct sb::ChoiceTable<sb::controller::ControllerKind> {
+  static constexpr std::array<std::pair<controller::ControllerKind, const char*>, 2> kNames{
+      {{controller::ControllerKind::kFuzzy, "fuzzy"},
+       {controller::ControllerKind::kProportional, "proportional"}}};
+};

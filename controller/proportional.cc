@@ -7,8 +7,6 @@
 
 namespace sb::controller {
 
-void RequireFinitePose(const Pose2& p, const char* what);  // motion.cc
-
 ProportionalController::ProportionalController(const MotionLimits& limits, const MotionGains& gains)
     : limits_(limits), gains_(gains) {
   limits_.Validate();

@@ -16,8 +16,8 @@ class ProportionalController : public MotionController {
   ProportionalController(const MotionLimits& limits, const MotionGains& gains);
   /// See MotionController::Drive.
   WheelCommand Drive(const Pose2& robot, const Pose2& target) const override;
-  /// "proportional".
-  std::string name() const override { return "proportional"; }
+  /// ControllerKind::kProportional.
+  ControllerKind kind() const override { return ControllerKind::kProportional; }
 
  private:
   MotionLimits limits_;

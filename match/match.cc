@@ -5,7 +5,6 @@
 #include <deque>
 #include <map>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <stdexcept>
 #include <vector>
@@ -29,14 +28,14 @@ using Commands = std::array<WheelCommand, kNumRobots>;
 struct VisionStage {
 #if SB_WITH_OSMESA
   explicit VisionStage(const MatchConfig& cfg, std::uint64_t seed)
-      : renderer(cfg.camera, Derive(seed, kCameraStream)),
+      : renderer(cfg.camera, Derive(seed, kCameraSeedStream)),
         pipeline(cfg.vision, Fit(cfg, renderer)) {}
 
   static vision::Calibration Fit(const MatchConfig& cfg, const camera::Renderer& r) {
     std::vector<vision::PointPair> pts;
     for (const auto& p : camera::CalibrationTargets(r)) pts.push_back({p.u, p.v, p.x, p.y, p.z});
     return vision::Calibration::Fit(
-        pts, vision::ParseCalibModel(cfg.options.calib_model),
+        pts, cfg.options.calib_model,
         cv::Size(cfg.camera.model.width_px, cfg.camera.model.height_px));
   }
 
@@ -51,8 +50,6 @@ struct VisionStage {
 };
 
 std::int64_t SecondsToTicks(double s) { return static_cast<std::int64_t>(std::llround(s * 1e3)); }
-
-double Deg(double rad) { return rad * 180.0 / kPi; }
 
 }  // namespace
 
@@ -82,7 +79,6 @@ MatchConfig BuildMatchConfig(const MatchOptions& o) {
   if (o.camera.drop_rate) im.drop_rate = *o.camera.drop_rate;
   if (o.camera.tilt_deg) c.camera.model.tilt_deg = *o.camera.tilt_deg;
   if (o.camera.k1) c.camera.model.k1 = *o.camera.k1;
-  c.vision.field = c.sim.field;
   c.vision.robot = c.sim.robot;
   c.vision.ball = c.sim.ball;
   c.vision.period_s = period_s;
@@ -91,12 +87,10 @@ MatchConfig BuildMatchConfig(const MatchOptions& o) {
   c.vision.patch_offset_m = c.camera.patch_offset_m;
   c.predictor.field = c.sim.field;
   c.predictor.ball = c.sim.ball;
-  c.predictor.period_s = period_s;
   c.strategy.robot = c.sim.robot;
   c.strategy.ball = c.sim.ball;
   c.strategy.max_wheel_speed_mps = c.sim.robot.max_wheel_speed_mps;
   c.limits.max_wheel_speed_mps = c.sim.robot.max_wheel_speed_mps;
-  c.limits.wheel_track_m = c.sim.robot.wheel_track_m;
   return c;
 }
 
@@ -133,28 +127,21 @@ MatchResult RunMatch(const MatchConfig& cfg, std::uint64_t seed, MatchObserver* 
   Validate(o);
   const bool vision_mode = o.mode == Mode::kVision;
 
-  sim::Sim sim(cfg.sim, Derive(seed, kSimStream));
+  sim::Sim sim(cfg.sim);
   sim.SetState(InitialWorld(cfg));
+  const WorldState& w = sim.state();
 
   std::unique_ptr<VisionStage> vis;
-  if (vision_mode) {
-    // OSMesa is used only while a Renderer builds its static scene; building two
-    // at once from different bench threads is serialised to be safe.
-    static std::mutex build_mutex;
-    std::lock_guard<std::mutex> lock(build_mutex);
-    vis = std::make_unique<VisionStage>(cfg, seed);
-  }
+  if (vision_mode) vis = std::make_unique<VisionStage>(cfg, seed);
 
   auto predictor = predict::MakeBallPredictor(o.predictor, cfg.predictor);
-  predict::RobotFilterConfig rf;
-  rf.period_s = 1e-3 * o.period_ms;
-  std::vector<predict::RobotFilter> filters(kNumRobots, predict::RobotFilter(rf));
+  std::vector<predict::RobotFilter> filters(kNumRobots, predict::RobotFilter());
 
-  // Motion controllers by name (shared by the robots that use them).
-  std::map<std::string, std::shared_ptr<const controller::MotionController>> motions;
-  auto motion = [&](const std::string& name) {
-    auto& m = motions[name];
-    if (!m) m = controller::MakeMotionController(name, cfg.limits, cfg.fll_path);
+  // Motion controllers by kind (shared by the robots that use them).
+  std::map<ControllerKind, std::shared_ptr<const controller::MotionController>> motions;
+  auto motion = [&](ControllerKind kind) {
+    auto& m = motions[kind];
+    if (!m) m = controller::MakeMotionController(kind, cfg.limits, cfg.fll_path);
     return m;
   };
   const controller::TeamStrategy yellow(cfg.strategy, motion(o.yellow_controller));
@@ -176,16 +163,26 @@ MatchResult RunMatch(const MatchConfig& cfg, std::uint64_t seed, MatchObserver* 
                      : (s.id.team == TeamColor::kYellow ? o.yellow_controller : o.blue_controller));
   }
 
-  Rng noise_rng(Derive(seed, kNoiseStream));
+  Rng noise_rng(Derive(seed, kTruthNoiseSeedStream));
   LatencyQueue<Commands> queue(Commands{});
   ShotCounter shots(cfg.sim.field, cfg.sim.ball);
 
   const std::int64_t period = o.period_ms;
   const std::int64_t latency = o.latency_ms;
   const double latency_s = 1e-3 * static_cast<double>(latency);
-  // The predictor's error is measured at the latency rounded to whole frames.
-  const std::int64_t pred_horizon = period * ((latency + period / 2) / period);
+  // The predictor's error: the ball it predicts for now + latency (what the
+  // controllers act on) against the true ball at that tick. At latency 0 that is
+  // the filter's estimate against the truth at the capture tick.
   std::deque<std::pair<std::int64_t, Vec2>> pending_pred;
+  std::vector<double> pred_err;
+  auto score_predictions = [&](std::int64_t now) {
+    while (!pending_pred.empty() && pending_pred.front().first <= now) {
+      if (pending_pred.front().first == now) {
+        pred_err.push_back(1e3 * Norm(pending_pred.front().second - w.ball.pos));
+      }
+      pending_pred.pop_front();
+    }
+  };
   const std::int64_t end_tick = SecondsToTicks(o.duration_s);
   const double ball_r = cfg.sim.ball.radius_m;
 
@@ -193,7 +190,6 @@ MatchResult RunMatch(const MatchConfig& cfg, std::uint64_t seed, MatchObserver* 
   res.seed = seed;
   res.duration_s = o.duration_s;
   res.mode = o.mode;
-  const WorldState& w = sim.state();
   res.home.controller = o.yellow_controller;
   res.home.color = TeamColor::kYellow;
   res.home.attack_sign = AttackSign(w, TeamColor::kYellow);
@@ -201,7 +197,8 @@ MatchResult RunMatch(const MatchConfig& cfg, std::uint64_t seed, MatchObserver* 
   res.away.color = TeamColor::kBlue;
   res.away.attack_sign = AttackSign(w, TeamColor::kBlue);
 
-  std::vector<double> ball_err, robot_err, heading_err, pred_err;
+  res.half_kickoffs.push_back(w.first_kickoff);
+  std::vector<double> ball_err, robot_err, heading_err;
   int processed = 0, ball_found = 0, window_hits = 0;
   double vision_ms = 0.0;
   const bool want_frames = observer && observer->WantsFrames();
@@ -283,22 +280,16 @@ MatchResult RunMatch(const MatchConfig& cfg, std::uint64_t seed, MatchObserver* 
         const Pose2& m = *info.robots_measured[i];
         const Pose2& p = w.robots[i].pose;
         robot_err.push_back(1e3 * std::hypot(m.x - p.x, m.y - p.y));
-        heading_err.push_back(std::fabs(Deg(WrapAngle(m.theta - p.theta))));
+        heading_err.push_back(std::fabs(RadToDeg(WrapAngle(m.theta - p.theta))));
       }
     }
 
     // 3. Predictors, with the capture time.
     predictor->Update(info.ball_measured, t);
     for (int i = 0; i < kNumRobots; ++i) filters[i].Update(info.robots_measured[i], t);
-    while (!pending_pred.empty() && pending_pred.front().first <= tick) {
-      if (pending_pred.front().first == tick) {
-        pred_err.push_back(1e3 * Norm(pending_pred.front().second - w.ball.pos));
-      }
-      pending_pred.pop_front();
-    }
     if (predictor->initialized()) {
-      pending_pred.emplace_back(tick + pred_horizon,
-                                predictor->PredictAt(TickToSeconds(tick + pred_horizon)).pos);
+      pending_pred.emplace_back(tick + latency, predictor->PredictAt(t + latency_s).pos);
+      score_predictions(tick);  // latency 0: scored against the capture tick
     }
 
     // 4. Observations at now + latency, and the teams' commands.
@@ -388,9 +379,9 @@ MatchResult RunMatch(const MatchConfig& cfg, std::uint64_t seed, MatchObserver* 
       const double te = TickToSeconds(w.tick);
       if (ev.goal_for) {
         res.goals.push_back({te, *ev.goal_for, ball_before});
-        shots.OnGoal(*ev.goal_for, te);
         if (observer) observer->OnGoal(te, *ev.goal_for, ball_before);
       }
+      if (ev.half_time) res.half_kickoffs.push_back(Opponent(w.first_kickoff));
       if (ev.kickoff || ev.half_time) {
         ++res.kickoffs;
         restart(te, true);
@@ -398,6 +389,7 @@ MatchResult RunMatch(const MatchConfig& cfg, std::uint64_t seed, MatchObserver* 
         ++res.free_balls;
         restart(te, false);
       }
+      score_predictions(w.tick);
     }
   }
 
@@ -419,9 +411,10 @@ MatchResult RunMatch(const MatchConfig& cfg, std::uint64_t seed, MatchObserver* 
   }
   res.predictor_mm = Summarize(pred_err);
   res.final_hash = Hash(w);
-  res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  res.realtime_factor = res.wall_s > 0 ? o.duration_s / res.wall_s : 0.0;
-  res.vision_ms_mean = processed > 0 && vision_mode ? vision_ms / processed : 0.0;
+  Timing& tm = res.timing;
+  tm.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  tm.realtime_factor = tm.wall_s > 0 ? o.duration_s / tm.wall_s : 0.0;
+  tm.vision_ms_mean = processed > 0 && vision_mode ? vision_ms / processed : 0.0;
   return res;
 }
 

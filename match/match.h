@@ -17,11 +17,11 @@
 
 namespace sb::match {
 
-/// Seed streams derived from a match seed (Derive(seed, stream)).
+/// Seed streams derived from a match seed (Derive(seed, stream)). The physics has
+/// no random element, so it has no stream.
 enum SeedStream : std::uint64_t {
-  kSimStream = 1,     ///< the physics world
-  kCameraStream = 2,  ///< camera noise, flicker, drops
-  kNoiseStream = 3,   ///< truth-mode measurement noise
+  kCameraSeedStream = 2,      ///< the renderer's noise, flicker, drops
+  kTruthNoiseSeedStream = 3,  ///< truth-mode measurement noise
 };
 
 /// Every module's configuration for one match, consistent with each other
@@ -44,8 +44,8 @@ MatchConfig BuildMatchConfig(const MatchOptions& options);
 /// The world at the start of the match (kickoff or the scenario's placement).
 WorldState InitialWorld(const MatchConfig& config);
 
-/// Runs one match to its end. Deterministic in (config, seed) except the timing
-/// fields of the result. `observer` (optional) sees every frame.
+/// Runs one match to its end. Deterministic in (config, seed) except
+/// result.timing. `observer` (optional) sees every frame.
 MatchResult RunMatch(const MatchConfig& config, std::uint64_t seed,
                      MatchObserver* observer = nullptr);
 

@@ -6,26 +6,11 @@
 namespace sb::match {
 namespace {
 
-void CheckController(const std::string& name, const std::string& field) {
-  if (name != "fuzzy" && name != "proportional") {
-    throw std::invalid_argument(field + ": unknown controller '" + name +
-                                "' (fuzzy | proportional)");
-  }
-}
-
 bool Finite(const Pose2& p) {
   return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta);
 }
 
 }  // namespace
-
-const char* ModeName(Mode m) { return m == Mode::kVision ? "vision" : "truth"; }
-
-Mode ParseMode(const std::string& s) {
-  if (s == "vision") return Mode::kVision;
-  if (s == "truth") return Mode::kTruth;
-  throw std::invalid_argument("mode: '" + s + "' is not vision | truth");
-}
 
 void Validate(const MatchOptions& o) {
   if (!(o.duration_s > 0.0) || !std::isfinite(o.duration_s) || o.duration_s > 86400.0) {
@@ -35,17 +20,6 @@ void Validate(const MatchOptions& o) {
     throw std::invalid_argument("period_ms must be 1..1000");
   if (o.latency_ms < 0 || o.latency_ms > 2000)
     throw std::invalid_argument("latency_ms must be 0..2000");
-  CheckController(o.yellow_controller, "controllers.yellow");
-  CheckController(o.blue_controller, "controllers.blue");
-  if (o.yellow_keeper_controller) CheckController(*o.yellow_keeper_controller, "keepers.yellow");
-  if (o.blue_keeper_controller) CheckController(*o.blue_keeper_controller, "keepers.blue");
-  if (o.predictor != "kalman" && o.predictor != "gh") {
-    throw std::invalid_argument("predictor: '" + o.predictor + "' is not kalman | gh");
-  }
-  if (o.calib_model != "bilinear" && o.calib_model != "homography" && o.calib_model != "camera") {
-    throw std::invalid_argument("calibration: '" + o.calib_model +
-                                "' is not bilinear | homography | camera");
-  }
   const auto& n = o.truth_noise;
   if (!(n.pos_sigma_m >= 0.0) || !(n.heading_sigma_rad >= 0.0) || !(n.drop_rate >= 0.0) ||
       !(n.drop_rate < 1.0)) {
@@ -63,7 +37,6 @@ void Validate(const MatchOptions& o) {
       throw std::invalid_argument("robot placement is not finite");
     }
     if (r.goto_target && !Finite(*r.goto_target)) throw std::invalid_argument("goto is not finite");
-    if (r.controller) CheckController(*r.controller, "robots.controller");
   }
 }
 

@@ -1,15 +1,18 @@
 #pragma once
-// Match options as plain data, independent of the other modules' headers:
-// what a scenario or config file can set. BuildMatchConfig (match/match.h)
-// turns them into the modules' configs.
+// Match options as plain data: what a scenario or config file can set.
+// BuildMatchConfig (match/match.h) turns them into the modules' configs.
 
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "common/choice.h"
 #include "common/types.h"
 #include "common/world_state.h"
+#include "controller/motion.h"
+#include "vision/calibration.h"
+#include "vision/predict/ball_filter.h"
 
 namespace sb::match {
 
@@ -19,10 +22,9 @@ enum class Mode {
   kTruth,   ///< ground truth (optionally noised) -> predictor; no rendering
 };
 
-/// "vision" or "truth".
-const char* ModeName(Mode m);
-/// Parses "vision" / "truth"; throws std::invalid_argument otherwise.
-Mode ParseMode(const std::string& s);
+using controller::ControllerKind;
+using predict::PredictorKind;
+using vision::CalibModel;
 
 /// Overrides of the camera's imperfections and pose (unset = renderer default).
 struct CameraOverrides {
@@ -46,19 +48,18 @@ struct TruthNoise {
 
 /// One robot's starting placement in a scenario.
 struct RobotSetup {
-  RobotId id;                             ///< which robot
-  bool active = true;                     ///< on the pitch
-  Pose2 pose;                             ///< start pose
-  Twist twist;                            ///< start velocity
-  std::optional<Pose2> goto_target;       ///< drive straight to this pose with the motion
-                                          ///< controller instead of playing the strategy
-  std::optional<std::string> controller;  ///< motion controller override for this robot
+  RobotId id;                                ///< which robot
+  bool active = true;                        ///< on the pitch
+  Pose2 pose;                                ///< start pose
+  Twist twist;                               ///< start velocity
+  std::optional<Pose2> goto_target;          ///< drive straight to this pose with the motion
+                                             ///< controller instead of playing the strategy
+  std::optional<ControllerKind> controller;  ///< motion controller override for this robot
 };
 
 /// How the world starts.
 struct InitialState {
-  bool kickoff = true;                          ///< VSSS kickoff placement (then the overrides)
-  TeamColor kicking_team = TeamColor::kYellow;  ///< who kicks off
+  TeamColor kicking_team = TeamColor::kYellow;  ///< who kicks off the first half
   bool explicit_robots = false;                 ///< true: robots not listed are inactive
   std::vector<RobotSetup> robots;               ///< placements (override the kickoff ones)
   std::optional<BallState> ball;                ///< ball placement (overrides the kickoff one)
@@ -66,23 +67,23 @@ struct InitialState {
 
 /// Everything a match needs that is not a module default.
 struct MatchOptions {
-  Mode mode = Mode::kVision;                     ///< observation source
-  double duration_s = 300.0;                     ///< game length
-  std::string yellow_controller = "fuzzy";       ///< yellow motion controller (home)
-  std::string blue_controller = "proportional";  ///< blue motion controller (away)
+  Mode mode = Mode::kVision;                                       ///< observation source
+  double duration_s = 300.0;                                       ///< game length
+  ControllerKind yellow_controller = ControllerKind::kFuzzy;       ///< yellow (home)
+  ControllerKind blue_controller = ControllerKind::kProportional;  ///< blue (away)
   /// Ablation: the goalkeeper (id 0) of a team driven by this controller instead of the
   /// team's, while it keeps goal or clears (unset = the team's controller).
-  std::optional<std::string> yellow_keeper_controller;
-  std::optional<std::string> blue_keeper_controller;  ///< as yellow_keeper_controller
-  int period_ms = 35;                                 ///< control / camera period T (ticks)
-  int latency_ms = 35;                                ///< actuation latency (default one frame)
-  std::string predictor = "kalman";                   ///< "kalman" | "gh"
-  std::string calib_model = "camera";                 ///< "bilinear" | "homography" | "camera"
-  CameraOverrides camera;                             ///< renderer overrides (vision mode)
-  TruthNoise truth_noise;                             ///< truth-mode noise
-  bool referee = true;                                ///< goals, kickoff, free ball
-  bool two_halves = true;                             ///< halves of duration/2
-  bool switch_sides_at_half = false;                  ///< teams swap goals at half time
+  std::optional<ControllerKind> yellow_keeper_controller;
+  std::optional<ControllerKind> blue_keeper_controller;  ///< as yellow_keeper_controller
+  int period_ms = 35;                                    ///< control / camera period T (ticks)
+  int latency_ms = 35;                                   ///< actuation latency (default one frame)
+  PredictorKind predictor = PredictorKind::kKalman;      ///< ball filter
+  CalibModel calib_model = CalibModel::kCamera;          ///< image -> world model
+  CameraOverrides camera;                                ///< renderer overrides (vision mode)
+  TruthNoise truth_noise;                                ///< truth-mode noise
+  bool referee = true;                                   ///< goals, kickoff, free ball
+  bool two_halves = true;                                ///< halves of duration/2
+  bool switch_sides_at_half = false;                     ///< teams swap goals at half time
   std::optional<double> stuck_s;    ///< free ball after the ball is stuck this long
   bool yellow_defends_left = true;  ///< yellow's goal is at x < 0
   int forecast_steps = 30;          ///< ball forecast points per observation
@@ -93,3 +94,10 @@ struct MatchOptions {
 void Validate(const MatchOptions& o);
 
 }  // namespace sb::match
+
+/// Names of the observation sources ("vision", "truth").
+template <>
+struct sb::ChoiceTable<sb::match::Mode> {
+  static constexpr std::array<std::pair<match::Mode, const char*>, 2> kNames{
+      {{match::Mode::kVision, "vision"}, {match::Mode::kTruth, "truth"}}};
+};

@@ -1,14 +1,11 @@
 #pragma once
-// Per-match results as plain data, and their JSON form (one JSONL line per
-// match in a benchmark). Everything except the timing fields is a pure
-// function of the configuration and the seed.
+// Per-match results as plain data (their JSON form is io/record.h).
+// Everything except `timing` is a pure function of the configuration and the seed.
 
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "common/types.h"
 #include "match/options.h"
@@ -28,12 +25,12 @@ ErrorStats Summarize(const std::vector<double>& samples);
 
 /// One team's figures in a match.
 struct TeamResult {
-  std::string controller;                      ///< motion controller name
-  TeamColor color = TeamColor::kYellow;        ///< team colour
-  int attack_sign = +1;                        ///< +1 attacks the +x goal at kickoff
-  int goals = 0;                               ///< goals scored
-  int shots = 0;                               ///< touches sending the ball at the goal line
-  int shots_on_target = 0;                     ///< of which aimed inside the goal mouth
+  ControllerKind controller = ControllerKind::kFuzzy;  ///< motion controller
+  TeamColor color = TeamColor::kYellow;                ///< team colour
+  int attack_sign = +1;                                ///< +1 attacks the +x goal at kickoff
+  int goals = 0;                                       ///< goals scored
+  int shots = 0;            ///< touches sending the ball towards the opponent's goal line
+  int shots_on_target = 0;  ///< of which rolling straight into the goal mouth
   std::optional<double> time_to_first_shot_s;  ///< simulated time of the first shot
   double possession = 0.0;                     ///< share of frames this team was nearest the ball
 };
@@ -55,35 +52,31 @@ struct GoalEvent {
   Vec2 ball;                              ///< ball position just before the placement
 };
 
-/// Everything one match reports.
-struct MatchResult {
-  std::int64_t index = -1;       ///< match number inside a benchmark (-1: single match)
-  std::uint64_t seed = 0;        ///< the match seed
-  double duration_s = 0.0;       ///< simulated length
-  Mode mode = Mode::kVision;     ///< observation source
-  bool swapped = false;          ///< home defended the right goal / away kicked off
-  TeamResult home;               ///< home team (yellow)
-  TeamResult away;               ///< away team (blue)
-  int frames = 0;                ///< control frames run
-  int kickoffs = 0;              ///< kickoff placements after goals
-  int free_balls = 0;            ///< free-ball placements
-  VisionMetrics vision;          ///< vision errors
-  ErrorStats predictor_mm;       ///< predicted ball (at now + latency) vs truth then
-  std::vector<GoalEvent> goals;  ///< every goal
-  std::uint64_t final_hash = 0;  ///< Hash() of the final world state
-  double wall_s = 0.0;           ///< wall time (not deterministic)
-  double realtime_factor = 0.0;  ///< duration / wall time (not deterministic)
-  double vision_ms_mean = 0.0;   ///< mean vision time per frame (not deterministic)
+/// Wall-clock figures: the only part of a result that is not deterministic.
+struct Timing {
+  double wall_s = 0.0;           ///< wall time of the match
+  double realtime_factor = 0.0;  ///< duration / wall time
+  double vision_ms_mean = 0.0;   ///< mean vision time per processed frame
 };
 
-/// JSON object of a result; with timing=false the wall-clock fields are left out
-/// (so two runs with the same seed give identical text).
-nlohmann::ordered_json ToJson(const MatchResult& r, bool timing = true);
-
-/// Reads a result back from ToJson's form; throws std::invalid_argument on a bad record.
-MatchResult ResultFromJson(const nlohmann::ordered_json& j);
-
-/// A short human summary (a few lines).
-std::string HumanSummary(const MatchResult& r);
+/// Everything one match reports.
+struct MatchResult {
+  std::int64_t index = -1;               ///< match number inside a benchmark (-1: single match)
+  std::uint64_t seed = 0;                ///< the match seed
+  double duration_s = 0.0;               ///< simulated length
+  Mode mode = Mode::kVision;             ///< observation source
+  bool swapped = false;                  ///< home defended the right goal / away kicked off
+  TeamResult home;                       ///< home team (yellow)
+  TeamResult away;                       ///< away team (blue)
+  std::vector<TeamColor> half_kickoffs;  ///< who kicked off each half, in order
+  int frames = 0;                        ///< control frames run
+  int kickoffs = 0;                      ///< kickoff placements after goals
+  int free_balls = 0;                    ///< free-ball placements
+  VisionMetrics vision;                  ///< vision errors
+  ErrorStats predictor_mm;               ///< predicted ball (at now + latency) vs truth then
+  std::vector<GoalEvent> goals;          ///< every goal
+  std::uint64_t final_hash = 0;          ///< Hash() of the final world state
+  Timing timing;                         ///< wall-clock figures (not deterministic)
+};
 
 }  // namespace sb::match

@@ -9,7 +9,6 @@
 #include <string>
 
 #include "common/angle.h"
-#include "common/rng.h"
 
 namespace sb::sim {
 namespace {
@@ -205,6 +204,7 @@ WorldState KickoffState(const SimConfig& config, TeamColor kicking_team, bool ye
   const double half = 0.5 * config.robot.size_m;
   WorldState s;
   s.yellow_defends_left = yellow_defends_left;
+  s.first_kickoff = kicking_team;
   for (int t = 0; t < 2; ++t) {
     const TeamColor team = t == 0 ? TeamColor::kYellow : TeamColor::kBlue;
     const double own = -static_cast<double>(AttackSign(s, team));  // sign of own half
@@ -230,7 +230,6 @@ WorldState KickoffState(const SimConfig& config, TeamColor kicking_team, bool ye
 
 struct Sim::Impl {
   SimConfig config;
-  Rng rng;  // reserved: the model has no random element yet (see docs/notes/sim.md)
   WorldState state;
   std::unique_ptr<b2World> world;
   Materials materials;
@@ -242,8 +241,7 @@ struct Sim::Impl {
   std::int64_t stuck = 0;    // ticks the ball has been stuck
   Vec2 anchor;               // where the ball was when it last moved freely
 
-  Impl(const SimConfig& c, std::uint64_t seed)
-      : config(c), rng(Derive(seed, 0x51)), materials(c.robot, c.ball) {
+  explicit Impl(const SimConfig& c) : config(c), materials(c.robot, c.ball) {
     config.Validate();
     world = std::make_unique<b2World>(b2Vec2(0.0f, 0.0f));
     world->SetAllowSleeping(false);
@@ -485,6 +483,7 @@ struct Sim::Impl {
     k.tick = state.tick;
     k.score = state.score;
     k.half = state.half;
+    k.first_kickoff = state.first_kickoff;
     for (int i = 0; i < kNumRobots; ++i) k.robots[i].active = state.robots[i].active;
     Place(k);
   }
@@ -567,15 +566,15 @@ struct Sim::Impl {
       if (config.referee.switch_sides_at_half) {
         state.yellow_defends_left = !state.yellow_defends_left;
       }
-      PlaceKickoff(TeamColor::kBlue);  // yellow kicks off the first half
+      // The team that did not kick off the first half kicks off the second.
+      PlaceKickoff(Opponent(state.first_kickoff));
     }
     if (state.tick == (config.referee.two_halves ? 2 : 1) * half_ticks) ev.full_time = true;
     return ev;
   }
 };
 
-Sim::Sim(const SimConfig& config, std::uint64_t seed)
-    : impl_(std::make_unique<Impl>(config, seed)) {
+Sim::Sim(const SimConfig& config) : impl_(std::make_unique<Impl>(config)) {
   impl_->Place(KickoffState(impl_->config, TeamColor::kYellow, true));
 }
 

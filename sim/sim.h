@@ -52,12 +52,13 @@ struct StepEvents {
   bool full_time = false;             ///< the match clock reached its end (play continues)
 };
 
-/// The physics world plus referee. Deterministic: same config, seed, initial
+/// The physics world plus referee. Deterministic: same config, initial
 /// state and commands give the same WorldState bit for bit.
 class Sim {
  public:
-  /// Builds the pitch and places the yellow kickoff (yellow defends left).
-  Sim(const SimConfig& config, std::uint64_t seed);
+  /// Builds the pitch and places the yellow kickoff (yellow defends left). The model
+  /// has no random element, so it takes no seed.
+  explicit Sim(const SimConfig& config);
   /// Releases the Box2D world.
   ~Sim();
   Sim(const Sim&) = delete;

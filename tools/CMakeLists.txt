@@ -8,4 +8,4 @@ add_executable(soccerbench
   cmd_scenario.cc
   cmd_bench.cc
 )
-target_link_libraries(soccerbench PRIVATE sb::match CLI11::CLI11)
+target_link_libraries(soccerbench PRIVATE sb::match sb::io sb::bench sb::report CLI11::CLI11)

@@ -1,26 +1,33 @@
 // `soccerbench bench` (goal-rate benchmark, drill, sweep) and `soccerbench
 // merge` (shards -> the same summary).
-#include <fstream>
+#include <algorithm>
+#include <cstdio>
 #include <iostream>
 #include <memory>
+#include <stdexcept>
 
-#include "match/bench.h"
-#include "match/scenario.h"
-#include "match/summary.h"
-#include "match/trajectory.h"
-#include "match/yaml_util.h"
+#include "bench/bench.h"
+#include "bench/drill.h"
+#include "bench/summary.h"
+#include "bench/sweep.h"
+#include "io/files.h"
+#include "io/record.h"
+#include "io/scenario_io.h"
+#include "report/interval_plot.h"
 #include "tools/commands.h"
 
 namespace sb::tools {
 namespace {
 
+enum class DrillKind { kShoot };
+
 struct BenchArgs {
-  std::string home = "fuzzy", away = "proportional", mode = "truth";
-  int matches = 10, jobs = 1, latency_ms = 35;
-  double duration_s = 300.0;
+  match::MatchOptions cli;  // values given on the command line
+  int matches = 10, jobs = 1;
   std::uint64_t seed = 1;
-  std::string out, shard, drill, sweep, plot, config;
-  bool json = false;
+  std::string out, shard, sweep, plot, config;
+  DrillKind drill = DrillKind::kShoot;
+  bool json = false, resume = false;
   int trials = 50;
   double time_limit_s = 8.0;
 };
@@ -30,75 +37,118 @@ struct MergeArgs {
   bool json = false;
 };
 
-void PrintSummary(const match::BenchSummary& s, bool json) {
+void PrintSummary(const bench::BenchSummary& s, bool json) {
   if (json) {
-    std::cout << match::ToJson(s).dump(2) << "\n";
+    std::cout << bench::ToJson(s).dump(2) << "\n";
   } else {
-    std::cout << match::HumanSummary(s);
+    std::cout << bench::HumanSummary(s);
   }
 }
 
+bench::BenchSummary SummaryOf(const std::vector<io::Record>& records,
+                              std::vector<std::int64_t> missing) {
+  std::vector<match::MatchResult> results;
+  for (const io::Record& r : records) results.push_back(r.result);
+  bench::BenchSummary s = bench::Summarize(std::move(results));
+  s.missing = std::move(missing);
+  return s;
+}
+
+// An option that does not apply to what was asked is an error, not ignored.
+void Refuse(bool bad, const std::string& what) {
+  if (bad) throw std::invalid_argument(what);
+}
+
 }  // namespace
+}  // namespace sb::tools
+
+template <>
+struct sb::ChoiceTable<sb::tools::DrillKind> {
+  static constexpr std::array<std::pair<tools::DrillKind, const char*>, 1> kNames{
+      {{tools::DrillKind::kShoot, "shoot"}}};
+};
+
+namespace sb::tools {
 
 void AddBenchCommands(CLI::App& app, Handler* run) {
   auto a = std::make_shared<BenchArgs>();
+  a->cli.mode = match::Mode::kTruth;  // the bench defaults to truth mode (speed)
   CLI::App* c = app.add_subcommand("bench", "Goal-rate benchmark: many matches, summary with CIs");
-  auto* o_home = c->add_option("--home", a->home, "home controller")
-                     ->check(CLI::IsMember({"fuzzy", "proportional"}));
-  auto* o_away = c->add_option("--away", a->away, "away controller")
-                     ->check(CLI::IsMember({"fuzzy", "proportional"}));
-  c->add_option("--matches", a->matches, "matches in the whole benchmark (default 10)")
-      ->check(CLI::Range(1, 1000000));
+  auto* o_home = AddChoiceOption(c, "--home", &a->cli.yellow_controller, "home controller");
+  auto* o_away = AddChoiceOption(c, "--away", &a->cli.blue_controller, "away controller");
+  auto* o_matches =
+      c->add_option("--matches", a->matches, "matches in the whole benchmark (default 10)")
+          ->check(CLI::Range(1, 1000000));
   c->add_option("--jobs", a->jobs, "worker threads (default 1)")->check(CLI::Range(1, 256));
-  auto* o_dur = c->add_option("--duration", a->duration_s, "seconds per match (default 300)")
+  auto* o_dur = c->add_option("--duration", a->cli.duration_s, "seconds per match (default 300)")
                     ->check(CLI::Range(0.001, 86400.0));
-  auto* o_mode = c->add_option("--mode", a->mode, "truth (default) | vision")
-                     ->check(CLI::IsMember({"vision", "truth"}));
-  auto* o_lat = c->add_option("--latency-ms", a->latency_ms, "actuation latency (default 35)")
+  auto* o_mode = AddChoiceOption(c, "--mode", &a->cli.mode, "observation source");
+  auto* o_lat = c->add_option("--latency-ms", a->cli.latency_ms, "actuation latency (default 35)")
                     ->check(CLI::Range(0, 2000));
-  c->add_option("--seed", a->seed, "base seed (default 1)");
-  c->add_option("--out", a->out, "JSONL file, one line per match");
-  c->add_option("--shard", a->shard, "run shard i/N only (0 <= i < N)");
+  auto* o_seed = c->add_option("--seed", a->seed, "base seed (default 1, or the config's seed:)");
+  auto* o_out =
+      c->add_option("--out", a->out, "JSONL file, one line per match, appended as each ends");
+  auto* o_resume =
+      c->add_flag("--resume", a->resume, "continue --out: play only the matches missing from it");
+  auto* o_shard = c->add_option("--shard", a->shard, "run shard i/N only (0 <= i < N)");
   c->add_option("--config", a->config, "YAML match config (scenario schema, no expect)");
   c->add_flag("--json", a->json, "print the summary as JSON");
-  c->add_option("--drill", a->drill, "shoot: the shooting drill instead of matches")
-      ->check(CLI::IsMember({"shoot"}));
-  c->add_option("--trials", a->trials, "drill trials per controller (default 50)")
-      ->check(CLI::Range(1, 1000000));
-  c->add_option("--time-limit", a->time_limit_s, "drill: seconds to score (default 8)")
-      ->check(CLI::Range(0.1, 600.0));
-  c->add_option("--sweep", a->sweep, "noise=0,1,2,4 or latency=35,70,...: goal rate per value");
-  c->add_option("--plot", a->plot, "sweep: PNG plot");
+  auto* o_drill = AddChoiceOption(c, "--drill", &a->drill, "a drill instead of matches");
+  auto* o_trials = c->add_option("--trials", a->trials, "drill trials per controller (default 50)")
+                       ->check(CLI::Range(1, 1000000));
+  auto* o_limit =
+      c->add_option("--time-limit", a->time_limit_s, "drill: seconds to score (default 8)")
+          ->check(CLI::Range(0.1, 600.0));
+  auto* o_sweep =
+      c->add_option("--sweep", a->sweep, "noise=0,1,2,4 or latency=35,70,...: goal rate per value");
+  auto* o_plot = c->add_option("--plot", a->plot, "sweep: PNG plot");
   c->callback([=] {
     *run = [=]() -> int {
-      match::BenchOptions b;
+      const bool drill = o_drill->count() > 0, sweep = o_sweep->count() > 0;
+      Refuse(drill && sweep, "--drill and --sweep: choose one");
+      Refuse((drill || sweep) && o_shard->count(), "--shard applies to the goal-rate bench only");
+      Refuse((drill || sweep) && o_resume->count(), "--resume applies to the goal-rate bench only");
+      Refuse(drill && o_matches->count(), "--matches does not apply to --drill (use --trials)");
+      Refuse(!drill && (o_trials->count() || o_limit->count()),
+             "--trials and --time-limit apply to --drill only");
+      Refuse(!sweep && o_plot->count(), "--plot applies to --sweep only");
+      Refuse(o_resume->count() && !o_out->count(), "--resume needs --out FILE");
+      bench::BenchOptions b;
       // Options given on the command line win over the config file.
-      const bool file = !a->config.empty();
-      if (file) b.match = match::LoadMatchOptionsFile(a->config);
-      if (!file || o_home->count()) b.match.yellow_controller = a->home;
-      if (!file || o_away->count()) b.match.blue_controller = a->away;
-      if (!file || o_dur->count()) b.match.duration_s = a->duration_s;
-      if (!file || o_mode->count()) b.match.mode = match::ParseMode(a->mode);
-      if (!file || o_lat->count()) b.match.latency_ms = a->latency_ms;
+      if (!a->config.empty()) {
+        const io::MatchConfigFile f = io::LoadMatchConfigFile(a->config);
+        b.match = f.options;
+        b.config_hash = f.content_hash;
+        if (f.seed && !o_seed->count()) a->seed = *f.seed;
+      } else {
+        b.match = a->cli;
+      }
+      if (o_home->count()) b.match.yellow_controller = a->cli.yellow_controller;
+      if (o_away->count()) b.match.blue_controller = a->cli.blue_controller;
+      if (o_dur->count()) b.match.duration_s = a->cli.duration_s;
+      if (o_mode->count()) b.match.mode = a->cli.mode;
+      if (o_lat->count()) b.match.latency_ms = a->cli.latency_ms;
       b.matches = a->matches;
       b.jobs = a->jobs;
       b.seed = a->seed;
-      if (!a->shard.empty()) std::tie(b.shard_index, b.shard_count) = match::ParseShard(a->shard);
+      if (!a->shard.empty()) std::tie(b.shard_index, b.shard_count) = bench::ParseShard(a->shard);
       match::Validate(b.match);
 
-      if (!a->drill.empty()) {
-        match::DrillOptions d;
+      if (drill) {
+        bench::DrillOptions d;
         d.mode = b.match.mode;
         d.trials = a->trials;
         d.jobs = a->jobs;
-        d.seed = a->seed;
+        d.seed = b.seed;
         d.time_limit_s = a->time_limit_s;
         d.base = b.match;
-        d.controllers = {a->home};
-        if (a->away != a->home) d.controllers.push_back(a->away);
-        const auto res = match::RunDrill(d);
-        const nlohmann::ordered_json j = match::DrillJson(res);
-        if (!a->out.empty()) match::WriteFileAtomic(a->out, j.dump(2) + "\n");
+        d.controllers = {b.match.yellow_controller};
+        if (b.match.blue_controller != b.match.yellow_controller) {
+          d.controllers.push_back(b.match.blue_controller);
+        }
+        const auto res = bench::RunDrill(d);
+        const nlohmann::ordered_json j = bench::DrillJson(res);
+        if (!a->out.empty()) io::WriteFileAtomic(a->out, j.dump(2) + "\n");
         if (a->json) {
           std::cout << j.dump(2) << "\n";
         } else {
@@ -106,8 +156,8 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
             std::printf(
                 "drill shoot %-12s %d/%d goals within %.1f s: %.1f %% (Wilson 95 %% %.1f .. "
                 "%.1f)\n",
-                r.controller.c_str(), r.goals, r.trials, d.time_limit_s, 100.0 * r.rate.estimate,
-                100.0 * r.rate.lo, 100.0 * r.rate.hi);
+                ChoiceName(r.controller), r.goals, r.trials, d.time_limit_s,
+                100.0 * r.rate.estimate, 100.0 * r.rate.lo, 100.0 * r.rate.hi);
           }
           if (j.contains("paired_difference")) {
             std::cout << "paired difference (first - second): " << j["paired_difference"].dump()
@@ -117,18 +167,33 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
         return 0;
       }
 
-      if (!a->sweep.empty()) {
-        const match::SweepOptions s = match::ParseSweep(a->sweep, b);
-        const auto points = match::RunSweep(s);
-        const nlohmann::ordered_json j = match::SweepJson(s, points);
-        if (!a->out.empty()) match::WriteFileAtomic(a->out, j.dump(2) + "\n");
-        if (!a->plot.empty()) match::WriteImage(a->plot, match::DrawSweepPlot(s, points));
+      if (sweep) {
+        const bench::SweepOptions s = bench::ParseSweep(a->sweep, b);
+        const auto points = bench::RunSweep(s);
+        const nlohmann::ordered_json j = bench::SweepJson(s, points);
+        if (!a->out.empty()) io::WriteFileAtomic(a->out, j.dump(2) + "\n");
+        if (!a->plot.empty()) {
+          std::vector<report::IntervalSeries> series(2);
+          series[0].label = std::string("home ") + ChoiceName(b.match.yellow_controller);
+          series[1].label = std::string("away ") + ChoiceName(b.match.blue_controller);
+          for (const auto& p : points) {
+            const auto& h = p.summary.home.goals_per_match;
+            const auto& w = p.summary.away.goals_per_match;
+            series[0].points.push_back({p.value, h.mean, h.lo, h.hi});
+            series[1].points.push_back({p.value, w.mean, w.lo, w.hi});
+          }
+          io::WriteImage(a->plot, report::DrawIntervalPlot(series, bench::SweepAxisLabel(s),
+                                                           "goals per match (95% CI)"));
+        }
         if (a->json) {
           std::cout << j.dump(2) << "\n";
         } else {
-          std::printf("%10s  %-28s  %-28s  %-24s\n", s.parameter.c_str(),
-                      ("home " + a->home + " goals/match").c_str(),
-                      ("away " + a->away + " goals/match").c_str(), "difference");
+          std::printf(
+              "%10s  %-28s  %-28s  %-24s\n", ChoiceName(s.parameter),
+              (std::string("home ") + ChoiceName(b.match.yellow_controller) + " goals/match")
+                  .c_str(),
+              (std::string("away ") + ChoiceName(b.match.blue_controller) + " goals/match").c_str(),
+              "difference");
           for (const auto& p : points) {
             const auto& h = p.summary.home.goals_per_match;
             const auto& w = p.summary.away.goals_per_match;
@@ -142,25 +207,29 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
         return 0;
       }
 
-      std::unique_ptr<std::ofstream> out;
-      std::string tmp;
+      const io::json run_id = bench::RunIdentity(b);
+      std::vector<io::Record> records;
       if (!a->out.empty()) {
-        tmp = match::TempPathFor(a->out);
-        out = std::make_unique<std::ofstream>(tmp, std::ios::binary);
-        if (!*out) throw match::ConfigError(a->out + ": cannot open for writing");
-      }
-      const auto results = match::RunBench(b, [&](const match::MatchResult& r) {
-        if (out) {
-          *out << match::JsonlLine(r);
-          out->flush();
+        const bench::BenchFileRun fr = bench::RunBenchToFile(b, a->out, a->resume);
+        if (a->resume) {
+          std::fprintf(stderr, "bench: %s: %d records kept, %d matches played\n", a->out.c_str(),
+                       fr.reused, fr.played);
         }
-      });
-      if (out) {
-        out->close();
-        if (!*out) throw match::ConfigError(a->out + ": write failed");
-        match::CommitTemp(tmp, a->out);
+        records = fr.records;
+      } else {
+        records = bench::RunBench(b);
       }
-      PrintSummary(match::Summarize(results), a->json);
+      std::vector<bench::SourcedRecord> sourced;
+      for (const io::Record& r : records)
+        sourced.push_back({r, "match " + std::to_string(r.result.index)});
+      // Missing: of this shard only (the others are not this process's to run).
+      std::vector<std::int64_t> missing;
+      std::vector<std::int64_t> all_missing = bench::CheckRecords(sourced, &run_id);
+      const auto mine = bench::ShardIndices(b.matches, b.shard_index, b.shard_count);
+      for (std::int64_t i : all_missing) {
+        if (std::find(mine.begin(), mine.end(), i) != mine.end()) missing.push_back(i);
+      }
+      PrintSummary(SummaryOf(records, missing), a->json);
       return 0;
     };
   });
@@ -171,12 +240,22 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
   mc->add_flag("--json", m->json, "print the summary as JSON");
   mc->callback([=] {
     *run = [=]() -> int {
-      std::vector<match::MatchResult> all;
+      std::vector<bench::SourcedRecord> all;
       for (const auto& f : m->files) {
-        auto r = match::ReadJsonl(f);
-        all.insert(all.end(), r.begin(), r.end());
+        const io::JsonlFile jf = io::ReadJsonl(f);
+        for (std::size_t k = 0; k < jf.records.size(); ++k) {
+          all.push_back({jf.records[k], f + ":" + std::to_string(jf.lines[k])});
+        }
       }
-      PrintSummary(match::Summarize(all), m->json);
+      std::vector<std::int64_t> missing = bench::CheckRecords(all);
+      std::vector<io::Record> records;
+      for (auto& s : all) records.push_back(std::move(s.record));
+      const bench::BenchSummary s = SummaryOf(records, missing);
+      PrintSummary(s, m->json);
+      if (!missing.empty()) {
+        std::fprintf(stderr, "merge: %zu of the run's matches are missing (first: %lld)\n",
+                     missing.size(), static_cast<long long>(missing.front()));
+      }
       return 0;
     };
   });

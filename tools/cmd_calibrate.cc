@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "match/vision_io.h"
+#include "io/vision_io.h"
 #include "tools/commands.h"
 #include "vision/calibration.h"
 
@@ -32,7 +32,8 @@ cv::Size ParseImageSize(const std::string& s) {
 
 void AddCalibrateCommand(CLI::App& app, Handler* run) {
   struct Options {
-    std::string points, model, image_size, out;
+    std::string points, image_size, out;
+    vision::CalibModel model = vision::CalibModel::kCamera;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
@@ -40,24 +41,29 @@ void AddCalibrateCommand(CLI::App& app, Handler* run) {
   cmd->add_option("--points", o->points,
                   "YAML file: points: [{u: px, v: px, x: m, y: m, z: m (optional)}, ...]")
       ->required();
-  cmd->add_option("--model", o->model, "bilinear (the paper's eq. (2)), homography or camera")
-      ->required()
-      ->check(CLI::IsMember({"bilinear", "homography", "camera"}));
+  AddChoiceOption(cmd, "--model", &o->model, "bilinear (the paper's eq. (2)), homography or camera")
+      ->required();
   cmd->add_option("--image-size", o->image_size,
                   "WIDTHxHEIGHT (default: the points file's image_size, else 640x480)");
   cmd->add_option("--out", o->out, "calibration YAML to write")->required();
   cmd->callback([o, run] {
     *run = [o] {
-      const match::PointFile pf = match::LoadPointFile(o->points);
+      const io::PointFile pf = io::LoadPointFile(o->points);
       cv::Size size(640, 480);
       if (pf.image_size) size = *pf.image_size;
       if (!o->image_size.empty()) size = ParseImageSize(o->image_size);
-      const vision::CalibModel model = vision::ParseCalibModel(o->model);
-      const vision::Calibration c = vision::Calibration::Fit(pf.points, model, size);
-      match::SaveCalibration(o->out, c);
+      const vision::CalibModel model = o->model;
+      vision::Calibration c;
+      try {
+        c = vision::Calibration::Fit(pf.points, model, size);
+      } catch (const cv::Exception& e) {
+        // OpenCV refusing the points is bad input (exit 2), not an internal error.
+        throw std::invalid_argument(o->points + ": calibration failed: " + e.err);
+      }
+      io::SaveCalibration(o->out, c);
       std::printf("model %s, %d of %zu points fitted, image %dx%d, residual RMS %.3f mm -> %s\n",
-                  vision::CalibModelName(model), c.params().num_points, pf.points.size(),
-                  size.width, size.height, c.rms_mm(), o->out.c_str());
+                  ChoiceName(model), c.params().num_points, pf.points.size(), size.width,
+                  size.height, c.rms_mm(), o->out.c_str());
       return 0;
     };
   });

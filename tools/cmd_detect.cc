@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "common/angle.h"
-#include "match/vision_io.h"
-#include "match/yaml_util.h"
+#include "io/vision_io.h"
+#include "io/yaml_util.h"
 #include "tools/commands.h"
 #include "vision/pipeline.h"
 
@@ -82,9 +82,9 @@ void AddDetectCommand(CLI::App& app, Handler* run) {
   cmd->add_option("images", o->images, "PNG/JPEG images")->required();
   cmd->callback([o, run] {
     *run = [o] {
-      const vision::Calibration calib = match::LoadCalibration(o->calib);
+      const vision::Calibration calib = io::LoadCalibration(o->calib);
       vision::VisionConfig config;
-      if (!o->colors.empty()) config.colors = match::LoadColorClasses(o->colors);
+      if (!o->colors.empty()) config.colors = io::LoadColorClasses(o->colors);
       config.period_s = o->period_s;
       config.ball_vmax_mps = o->vmax_mps;
       vision::VisionPipeline pipeline(config, calib);
@@ -128,13 +128,13 @@ void AddDetectCommand(CLI::App& app, Handler* run) {
           const std::string dst = (std::filesystem::path(o->overlay) /
                                    (std::filesystem::path(path).stem().string() + ".png"))
                                       .string();
-          const std::string tmp = match::TempPathFor(dst);
+          const std::string tmp = io::TempPathFor(dst);
           if (!cv::imwrite(tmp, out)) {
             std::filesystem::remove(tmp);
             std::cerr << "soccerbench: " << dst << ": cannot write overlay\n";
             status = 2;
           } else {
-            match::CommitTemp(tmp, dst);
+            io::CommitTemp(tmp, dst);
           }
         }
       }

@@ -13,16 +13,16 @@
 #include <string>
 
 #include "common/rng.h"
+#include "io/scenario_io.h"
+#include "io/yaml_util.h"
 #include "match/match.h"
-#include "match/scenario.h"
-#include "match/yaml_util.h"
 #include "sim/sim.h"
 #include "tools/commands.h"
 
 #ifdef SB_WITH_OSMESA
 #include <opencv2/imgcodecs.hpp>
 
-#include "match/camera_io.h"
+#include "io/camera_io.h"
 #include "sim/camera/renderer.h"
 #endif
 
@@ -107,7 +107,7 @@ int RunRender(const RenderOptions& o) {
   std::uint64_t seed = o.seed.value_or(1);
   match::MatchOptions options;
   if (!o.scenario.empty()) {
-    const match::Scenario sc = match::LoadScenario(o.scenario);
+    const match::Scenario sc = io::LoadScenario(o.scenario);
     options = sc.options;
     if (!o.seed) seed = sc.seed;
   }
@@ -123,25 +123,25 @@ int RunRender(const RenderOptions& o) {
   }
 
   camera::CameraConfig cam = config.camera;
-  if (!o.camera.empty()) cam = match::LoadCameraConfig(o.camera, cam);
+  if (!o.camera.empty()) cam = io::LoadCameraConfig(o.camera, cam);
   if (cam.imperfections.drop_rate > 0) {
     std::cerr << "soccerbench render: ignoring imperfections.drop_rate for a single frame\n";
     cam.imperfections.drop_rate = 0;
   }
 
   // Same camera stream as the match, so the frame equals the match's frame at that tick.
-  camera::Renderer renderer(cam, Derive(seed, match::kCameraStream));
-  if (!o.points.empty()) match::WriteFileAtomic(o.points, PointsYaml(CalibrationTargets(renderer)));
+  camera::Renderer renderer(cam, Derive(seed, match::kCameraSeedStream));
+  if (!o.points.empty()) io::WriteFileAtomic(o.points, PointsYaml(CalibrationTargets(renderer)));
   if (o.out.empty()) return 0;
   const camera::Frame frame = renderer.Render(state);
-  const std::string tmp = match::TempPathFor(o.out);
+  const std::string tmp = io::TempPathFor(o.out);
   if (!cv::imwrite(tmp, frame.bgr)) {
     std::remove(tmp.c_str());
-    throw match::ConfigError(o.out + ": cannot write the image (unknown extension or directory?)");
+    throw io::ConfigError(o.out + ": cannot write the image (unknown extension or directory?)");
   }
-  match::CommitTemp(tmp, o.out);
+  io::CommitTemp(tmp, o.out);
   if (!o.truth.empty()) {
-    match::WriteFileAtomic(o.truth, Truth(state, renderer, frame).dump(2) + "\n");
+    io::WriteFileAtomic(o.truth, Truth(state, renderer, frame).dump(2) + "\n");
   }
   std::printf("wrote %s (tick %lld, %dx%d)\n", o.out.c_str(),
               static_cast<long long>(frame.capture_tick), frame.bgr.cols, frame.bgr.rows);

@@ -36,7 +36,7 @@ int RunSim(const SimOptions& o) {
   }
   const std::int64_t ticks = std::llround(o.duration_s / sim::kTickSeconds);
   const sim::SimConfig config;
-  sim::Sim world(config, o.seed);
+  sim::Sim world(config);
   sim::DemoDriver driver(config, o.seed);
   int goals = 0, free_balls = 0;
   const auto start = std::chrono::steady_clock::now();

@@ -5,11 +5,32 @@
 #include <CLI/CLI.hpp>
 
 #include <functional>
+#include <optional>
+#include <string>
+
+#include "common/choice.h"
 
 namespace sb::tools {
 
 /// What a subcommand runs once CLI11 has parsed its options; returns the exit code.
 using Handler = std::function<int()>;
+
+/// Adds an option naming one of an enum's choices (common/choice.h). The value is
+/// checked against the enum's names, so a bad one is a usage error listing them, and
+/// stored into *out once parsed.
+template <typename E>
+CLI::Option* AddChoiceOption(CLI::App* app, const std::string& name, E* out,
+                             const std::string& help) {
+  CLI::Option* o = app->add_option_function<std::string>(
+      name, [out](const std::string& s) { *out = *TryParseChoice<E>(s); },
+      help + " (" + ChoiceList<E>() + "; default " + ChoiceName(*out) + ")");
+  o->check(CLI::Validator(
+      [](std::string& s) -> std::string {
+        return TryParseChoice<E>(s) ? "" : "'" + s + "' is not " + ChoiceList<E>();
+      },
+      ChoiceList<E>()));
+  return o;
+}
 
 /// Adds `soccerbench sim` (physics demo) to the app; sets *run when chosen.
 void AddSimCommand(CLI::App& app, Handler* run);

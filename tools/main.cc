@@ -3,7 +3,7 @@
 #include <exception>
 #include <iostream>
 
-#include "match/yaml_util.h"
+#include "io/yaml_util.h"
 #include "tools/commands.h"
 
 int main(int argc, char** argv) {
@@ -20,11 +20,13 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version exit 0; every usage error exits 2 (not CLI11's own codes).
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : 2;
   }
   try {
     return run ? run() : 0;
-  } catch (const sb::match::ConfigError& e) {
+  } catch (const sb::io::ConfigError& e) {
     std::cerr << "soccerbench: " << e.what() << "\n";
     return 2;
   } catch (const std::invalid_argument& e) {

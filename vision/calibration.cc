@@ -58,27 +58,30 @@ double ReprojectionRms(const std::vector<PointPair>& pts, const cv::Matx33d& k,
   return std::sqrt(sum / static_cast<double>(pts.size()));
 }
 
-}  // namespace
-
-const char* CalibModelName(CalibModel m) {
-  switch (m) {
-    case CalibModel::kBilinear:
-      return "bilinear";
-    case CalibModel::kHomography:
-      return "homography";
-    case CalibModel::kCamera:
-      return "camera";
+// Throws unless the 2-D points of `get` span a plane: the smaller principal
+// spread must be at least 1e-6 of the larger (not collinear, not all one point).
+template <typename Get>
+void RequireSpread(const std::vector<PointPair>& pts, Get get, const char* what) {
+  if (pts.size() < 3) return;  // each model's own minimum names this case
+  cv::Point2d mean(0, 0);
+  for (const PointPair& p : pts) mean += get(p);
+  mean *= 1.0 / static_cast<double>(pts.size());
+  double sxx = 0, syy = 0, sxy = 0;
+  for (const PointPair& p : pts) {
+    const cv::Point2d d = get(p) - mean;
+    sxx += d.x * d.x, syy += d.y * d.y, sxy += d.x * d.y;
   }
-  return "?";
+  // Eigenvalues of the 2x2 scatter matrix.
+  const double tr = sxx + syy, det = sxx * syy - sxy * sxy;
+  const double disc = std::sqrt(std::max(0.0, 0.25 * tr * tr - det));
+  const double big = 0.5 * tr + disc, small = 0.5 * tr - disc;
+  if (!(big > 0) || small <= 1e-12 * big) {
+    throw std::invalid_argument(std::string("calibration: the ") + what +
+                                " are collinear or coincide: they do not span the pitch");
+  }
 }
 
-CalibModel ParseCalibModel(const std::string& name) {
-  if (name == "bilinear") return CalibModel::kBilinear;
-  if (name == "homography") return CalibModel::kHomography;
-  if (name == "camera") return CalibModel::kCamera;
-  throw std::invalid_argument("unknown calibration model '" + name +
-                              "' (expected bilinear, homography or camera)");
-}
+}  // namespace
 
 Calibration::Calibration() {
   params_.homography = {1, 0, 0, 0, 1, 0, 0, 0, 1};
@@ -93,6 +96,12 @@ Calibration Calibration::Fit(const std::vector<PointPair>& pts, CalibModel model
   for (const PointPair& p : pts) {
     if (!Finite(p)) throw std::invalid_argument("calibration: a point pair is not finite");
   }
+  // Every model maps a plane: points on one line (in the image or on the floor)
+  // cannot fix it, whatever a solver returns for them.
+  RequireSpread(
+      pts, [](const PointPair& p) { return cv::Point2d(p.u, p.v); }, "pixels");
+  RequireSpread(
+      pts, [](const PointPair& p) { return cv::Point2d(p.x, p.y); }, "world points");
   CalibrationParams cp;
   cp.model = model;
   cp.image_size = image_size;
@@ -113,10 +122,26 @@ Calibration Calibration::Fit(const std::vector<PointPair>& pts, CalibModel model
       bx.at<double>(i) = p.x;
       by.at<double>(i) = p.y;
     }
-    cv::Mat ca, cb;
-    if (!cv::solve(a, bx, ca, cv::DECOMP_SVD) || !cv::solve(a, by, cb, cv::DECOMP_SVD)) {
-      throw std::invalid_argument("calibration: bilinear fit is degenerate");
+    // cv::solve with DECOMP_SVD always succeeds (it returns a least-norm solution),
+    // so the degeneracy is checked on the singular values of the column-scaled
+    // design matrix: collinear or repeated points leave a coefficient undetermined.
+    cv::Mat scaled = a.clone();
+    for (int c = 0; c < 4; ++c) {
+      const double n = cv::norm(scaled.col(c));
+      if (n > 0) scaled.col(c) /= n;
     }
+    cv::Mat w;
+    cv::SVD::compute(scaled, w, cv::SVD::NO_UV);
+    int rank = 0;
+    for (int k = 0; k < w.rows; ++k) rank += w.at<double>(k) > 1e-9 * w.at<double>(0) ? 1 : 0;
+    if (rank < 4) {
+      throw std::invalid_argument("calibration: bilinear fit is degenerate: the points determine " +
+                                  std::to_string(rank) +
+                                  " of the 4 coefficients (collinear or repeated points?)");
+    }
+    cv::Mat ca, cb;
+    cv::solve(a, bx, ca, cv::DECOMP_SVD);
+    cv::solve(a, by, cb, cv::DECOMP_SVD);
     cp.bilinear_a.assign(ca.begin<double>(), ca.end<double>());
     cp.bilinear_b.assign(cb.begin<double>(), cb.end<double>());
   } else if (model == CalibModel::kHomography) {

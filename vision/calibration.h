@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "common/choice.h"
 #include "common/types.h"
 
 namespace sb::vision {
@@ -25,12 +26,6 @@ struct PointPair {
 
 /// The image -> world model.
 enum class CalibModel { kBilinear, kHomography, kCamera };
-
-/// "bilinear", "homography" or "camera".
-const char* CalibModelName(CalibModel m);
-
-/// Inverse of CalibModelName; throws std::invalid_argument on an unknown name.
-CalibModel ParseCalibModel(const std::string& name);
 
 /// Everything a fitted calibration consists of (for serialisation). Only the
 /// fields of `model` are meaningful.
@@ -96,3 +91,12 @@ class Calibration {
 };
 
 }  // namespace sb::vision
+
+/// Names of the calibration models ("bilinear", "homography", "camera").
+template <>
+struct sb::ChoiceTable<sb::vision::CalibModel> {
+  static constexpr std::array<std::pair<vision::CalibModel, const char*>, 3> kNames{
+      {{vision::CalibModel::kBilinear, "bilinear"},
+       {vision::CalibModel::kHomography, "homography"},
+       {vision::CalibModel::kCamera, "camera"}}};
+};

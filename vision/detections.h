@@ -14,7 +14,6 @@ namespace sb::vision {
 /// Constant vision parameters (defaults match DESIGN.md and the paper).
 struct VisionConfig {
   ColorClasses colors;               ///< colour thresholds
-  FieldGeometry field;               ///< pitch (used to bound the full-frame search)
   RobotParams robot;                 ///< robot size: its top is at robot.size_m
   BallParams ball;                   ///< ball radius: its centre is at ball.radius_m
   double ball_vmax_mps = 4.0;        ///< v_max of eq. (3)

@@ -25,7 +25,8 @@ std::vector<std::pair<Pose2, Pose2>> RandomPairs(int n) {
 }
 
 void BM_Drive(benchmark::State& state, const std::string& name) {
-  const auto c = MakeMotionController(name, MotionLimits{});
+  const auto c =
+      MakeMotionController(ParseChoice<ControllerKind>(name, "controller"), MotionLimits{});
   const auto pairs = RandomPairs(1024);
   std::size_t i = 0;
   for (auto _ : state) {
@@ -39,14 +40,15 @@ BENCHMARK_CAPTURE(BM_Drive, proportional, std::string("proportional"));
 
 void BM_FuzzyEngineBuild(benchmark::State& state) {
   for (auto _ : state) {
-    benchmark::DoNotOptimize(MakeMotionController("fuzzy", MotionLimits{}));
+    benchmark::DoNotOptimize(MakeMotionController(ControllerKind::kFuzzy, MotionLimits{}));
   }
 }
 BENCHMARK(BM_FuzzyEngineBuild)->Unit(benchmark::kMicrosecond);
 
 void BM_TeamStrategyUpdate(benchmark::State& state) {
-  const TeamStrategy s(StrategyConfig{}, std::shared_ptr<const MotionController>(
-                                             MakeMotionController("fuzzy", MotionLimits{})));
+  const TeamStrategy s(StrategyConfig{},
+                       std::shared_ptr<const MotionController>(
+                           MakeMotionController(ControllerKind::kFuzzy, MotionLimits{})));
   Observation o;
   o.ball = {{0.1, 0.05}, {-0.3, 0.1}, true};
   for (int k = 1; k <= 40; ++k) o.ball_forecast.push_back({0.1 - 0.0105 * k, 0.05 + 0.0035 * k});
@@ -63,7 +65,8 @@ BENCHMARK(BM_TeamStrategyUpdate);
 
 // 1000 random starts on the kinematic model (eq. 1, 1 ms steps, 35 ms hold); one pass.
 void BM_TimeToPosture(benchmark::State& state, const std::string& name) {
-  const auto c = MakeMotionController(name, MotionLimits{});
+  const auto c =
+      MakeMotionController(ParseChoice<ControllerKind>(name, "controller"), MotionLimits{});
   const auto starts = testing::RandomStarts(1000, 20261213);
   std::vector<double> times;
   int reached = 0;

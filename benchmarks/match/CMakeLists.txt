@@ -1,1 +1,1 @@
-sb_add_benchmark(match_benchmark SOURCES match_benchmark.cc LIBS sb::match)
+sb_add_benchmark(match_benchmark SOURCES match_benchmark.cc LIBS sb::match sb::bench)

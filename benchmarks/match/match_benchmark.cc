@@ -3,8 +3,8 @@
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
+#include "bench/summary.h"
 #include "match/match.h"
-#include "match/summary.h"
 
 namespace sb::match {
 namespace {
@@ -42,7 +42,7 @@ void BM_Summarize(benchmark::State& state) {
     rs[i].home.goals = static_cast<int>(i % 5);
     rs[i].away.goals = static_cast<int>(i % 3);
   }
-  for (auto _ : state) benchmark::DoNotOptimize(Summarize(rs).difference.mean);
+  for (auto _ : state) benchmark::DoNotOptimize(bench::Summarize(rs).difference.mean);
 }
 BENCHMARK(BM_Summarize)->Arg(1000);
 

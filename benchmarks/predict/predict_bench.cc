@@ -29,7 +29,7 @@ std::vector<Vec2> Measurements() {
 
 void UpdatePredict(benchmark::State& state, const char* name) {
   const std::vector<Vec2> z = Measurements();
-  auto p = MakeBallPredictor(name, PredictorConfig{});
+  auto p = MakeBallPredictor(ParseChoice<PredictorKind>(name, "predictor"), PredictorConfig{});
   std::size_t k = 0;
   double t = 0.0;
   for (auto _ : state) {

@@ -61,10 +61,10 @@ Trajectory RollTruth(const BallState& b0, const PredictorConfig& c) {
 }
 
 #ifdef SB_HAVE_SIM
-Trajectory SimTruth(const BallState& b0, std::uint64_t seed) {
+Trajectory SimTruth(const BallState& b0) {
   sim::SimConfig config;
   config.referee.enabled = false;  // no goals, kickoffs or free balls: just the ball
-  sim::Sim s(config, seed);
+  sim::Sim s(config);
   WorldState w = s.state();
   for (RobotState& r : w.robots) r.active = false;
   w.ball = b0;
@@ -216,7 +216,7 @@ int Main(int argc, char** argv) {
                        {speed * std::cos(dir), speed * std::sin(dir)}};
     Trajectory truth;
 #ifdef SB_HAVE_SIM
-    if (a.truth == "sim") truth = SimTruth(b0, Derive(a.seed, 1000 + run));
+    if (a.truth == "sim") truth = SimTruth(b0);
 #endif
     if (a.truth == "roll") truth = RollTruth(b0, base);
     // The same noisy measurements for every variant.
@@ -228,7 +228,7 @@ int Main(int argc, char** argv) {
     for (std::size_t v = 0; v < variants.size(); ++v) {
       PredictorConfig c = base;
       c.gh_rolling_model = variants[v].rolling_gh;
-      auto p = MakeBallPredictor(variants[v].name, c);
+      auto p = MakeBallPredictor(ParseChoice<PredictorKind>(variants[v].name, "predictor"), c);
       for (std::size_t k = 0; k < z.size(); ++k) {
         const int ms = static_cast<int>(k) * kPeriodMs;
         p->Update(z[k], 1e-3 * ms);

@@ -13,7 +13,7 @@ namespace {
 // and free balls reset the play to kickoff as in a match.
 void BM_StepChasePlay(benchmark::State& state) {
   const SimConfig c;
-  Sim sim(c, 1);
+  Sim sim(c);
   DemoDriver driver(c, 1, 0.3);
   for (auto _ : state) {
     benchmark::DoNotOptimize(sim.Step(driver.Commands(sim.state())));
@@ -28,7 +28,7 @@ BENCHMARK(BM_StepChasePlay);
 void BM_StepScrum(benchmark::State& state) {
   SimConfig c;
   c.referee.enabled = false;
-  Sim sim(c, 1);
+  Sim sim(c);
   DemoDriver driver(c, 1, 0.0);
   for (auto _ : state) {
     benchmark::DoNotOptimize(sim.Step(driver.Commands(sim.state())));
@@ -42,7 +42,7 @@ BENCHMARK(BM_StepScrum);
 // and the ball rolling): the Box2D + drive model floor.
 void BM_StepFixedCommands(benchmark::State& state) {
   const SimConfig c;
-  Sim sim(c, 1);
+  Sim sim(c);
   std::array<WheelCommand, kNumRobots> cmd{};
   for (int i = 0; i < kNumRobots; ++i) cmd[i] = {1.2, i % 2 ? 0.4 : -0.4};
   for (auto _ : state) {

@@ -82,7 +82,7 @@ void BM_CalibrationFit(benchmark::State& state) {
     const Calibration c = Calibration::Fit(pts, model, {640, 480});
     benchmark::DoNotOptimize(c);
   }
-  state.SetLabel(CalibModelName(model));
+  state.SetLabel(ChoiceName(model));
 }
 BENCHMARK(BM_CalibrationFit)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 

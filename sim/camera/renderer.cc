@@ -19,7 +19,7 @@ namespace {
 
 using internal::CameraGeometry;
 
-constexpr std::uint64_t kCameraStream = 0xCA3E'7A00ull;  // Derive() stream of the camera
+constexpr std::uint64_t kImperfectionStream = 0xCA3E'7A00ull;  // Derive() stream of the camera
 constexpr double kSmearPxPerSample = 1.0;  // motion blur: one time sample per pixel moved
 
 /// A body at one time sample, in a form ready for ray tests.
@@ -155,7 +155,7 @@ void Renderer::Impl::BuildNoise() {
   // A bank two frames long; each frame reads a window at a random offset.
   // Each frame's noise is i.i.d. N(0, sigma) per sample (quantised); frames
   // share shifted windows, so noise is not independent between frames.
-  Rng rng(Derive(Derive(seed, kCameraStream), 0xB0A4ull));
+  Rng rng(Derive(Derive(seed, kImperfectionStream), 0xB0A4ull));
   const size_t n = static_cast<size_t>(geom.width) * geom.height * 3 * 2;
   noise.resize(n);
   auto quantise = [&](double g) {
@@ -431,7 +431,7 @@ Frame Renderer::Render(const WorldState& state) {
   frame.capture_tick = state.tick;
   // Per-frame randomness: seed + tick only, so a frame does not depend on
   // which frames were rendered before it.
-  Rng rng(Derive(Derive(m.seed, kCameraStream), static_cast<std::uint64_t>(state.tick)));
+  Rng rng(Derive(Derive(m.seed, kImperfectionStream), static_cast<std::uint64_t>(state.tick)));
   const double drop_u = Uniform(rng, 0.0, 1.0);
   const double flicker_g = Gaussian(rng);
   const std::uint64_t noise_off = rng();

@@ -7,6 +7,7 @@
 #include <GL/gl.h>
 
 #include <cmath>
+#include <mutex>
 #include <stdexcept>
 #include <vector>
 
@@ -194,51 +195,58 @@ class MesaContext {
 cv::Mat RenderStaticScene(const CameraConfig& config, const CameraGeometry& geom, cv::Size size,
                           double f, double cx, double cy, int ss) {
   const int wb = size.width * ss, hb = size.height * ss;
-  MesaContext mesa(wb, hb);
-  glViewport(0, 0, wb, hb);
-  // Projection: pixel u = fb x/z + cxb (OpenCV convention) lands on GL window
-  // x = u + 0.5; v is flipped because GL rows go bottom-up.
-  const double fb = f * ss, cxb = (cx + 0.5) * ss - 0.5, cyb = (cy + 0.5) * ss - 0.5;
-  const double n = 0.05, fa = 50.0;
-  GLdouble proj[16] = {0};  // column-major
-  proj[0] = 2.0 * fb / wb;
-  proj[8] = -(2.0 * (cxb + 0.5) / wb - 1.0);
-  proj[5] = 2.0 * fb / hb;
-  proj[9] = -(1.0 - 2.0 * (cyb + 0.5) / hb);
-  proj[10] = -(fa + n) / (fa - n);
-  proj[14] = -2.0 * fa * n / (fa - n);
-  proj[11] = -1.0;
-  glMatrixMode(GL_PROJECTION);
-  glLoadMatrixd(proj);
-  // Modelview: eye = S R^T (X - c), S = diag(1, -1, -1) (camera y down, z forward -> GL).
-  GLdouble mv[16] = {0};
-  const double s[3] = {1, -1, -1};
-  for (int i = 0; i < 3; ++i) {
-    double tr = 0;
-    for (int j = 0; j < 3; ++j) {
-      const double m = s[i] * geom.r[j][i];  // (S R^T)[i][j]
-      mv[j * 4 + i] = m;
-      tr -= m * (j == 0 ? geom.c.x : j == 1 ? geom.c.y : geom.c.z);
-    }
-    mv[12 + i] = tr;
-  }
-  mv[15] = 1.0;
-  glMatrixMode(GL_MODELVIEW);
-  glLoadMatrixd(mv);
-
-  const cv::Vec3b& bg = config.palette.surround;
-  glClearColor(static_cast<float>(bg[2]) / 255.0f, static_cast<float>(bg[1]) / 255.0f,
-               static_cast<float>(bg[0]) / 255.0f, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glEnable(GL_DEPTH_TEST);
-  glDisable(GL_LIGHTING);
-  glShadeModel(GL_FLAT);
-  DrawScene(config);
-  glFinish();
   cv::Mat rgba(hb, wb, CV_8UC4);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, wb, hb, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data);
-  if (glGetError() != GL_NO_ERROR) throw std::runtime_error("camera: GL error in static scene");
+  {
+    // Only the GL part is serialised: two contexts made current from two threads
+    // at once is not safe with every Mesa build. The lock guards the library's
+    // process-wide state, which is why it is a static here and nowhere else.
+    static std::mutex gl_mutex;
+    std::lock_guard<std::mutex> lock(gl_mutex);
+    MesaContext mesa(wb, hb);
+    glViewport(0, 0, wb, hb);
+    // Projection: pixel u = fb x/z + cxb (OpenCV convention) lands on GL window
+    // x = u + 0.5; v is flipped because GL rows go bottom-up.
+    const double fb = f * ss, cxb = (cx + 0.5) * ss - 0.5, cyb = (cy + 0.5) * ss - 0.5;
+    const double n = 0.05, fa = 50.0;
+    GLdouble proj[16] = {0};  // column-major
+    proj[0] = 2.0 * fb / wb;
+    proj[8] = -(2.0 * (cxb + 0.5) / wb - 1.0);
+    proj[5] = 2.0 * fb / hb;
+    proj[9] = -(1.0 - 2.0 * (cyb + 0.5) / hb);
+    proj[10] = -(fa + n) / (fa - n);
+    proj[14] = -2.0 * fa * n / (fa - n);
+    proj[11] = -1.0;
+    glMatrixMode(GL_PROJECTION);
+    glLoadMatrixd(proj);
+    // Modelview: eye = S R^T (X - c), S = diag(1, -1, -1) (camera y down, z forward -> GL).
+    GLdouble mv[16] = {0};
+    const double s[3] = {1, -1, -1};
+    for (int i = 0; i < 3; ++i) {
+      double tr = 0;
+      for (int j = 0; j < 3; ++j) {
+        const double m = s[i] * geom.r[j][i];  // (S R^T)[i][j]
+        mv[j * 4 + i] = m;
+        tr -= m * (j == 0 ? geom.c.x : j == 1 ? geom.c.y : geom.c.z);
+      }
+      mv[12 + i] = tr;
+    }
+    mv[15] = 1.0;
+    glMatrixMode(GL_MODELVIEW);
+    glLoadMatrixd(mv);
+
+    const cv::Vec3b& bg = config.palette.surround;
+    glClearColor(static_cast<float>(bg[2]) / 255.0f, static_cast<float>(bg[1]) / 255.0f,
+                 static_cast<float>(bg[0]) / 255.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glDisable(GL_LIGHTING);
+    glShadeModel(GL_FLAT);
+    DrawScene(config);
+    glFinish();
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, wb, hb, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data);
+    if (glGetError() != GL_NO_ERROR) throw std::runtime_error("camera: GL error in static scene");
+  }
   cv::flip(rgba, rgba, 0);  // GL rows are bottom-up
   cv::Mat bgr;
   cv::cvtColor(rgba, bgr, cv::COLOR_RGBA2BGR);

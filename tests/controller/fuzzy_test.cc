@@ -114,7 +114,7 @@ TEST(ControllerFuzzyRuleBase, UserFileWithoutRecompiling) {
     text.replace(p, 38, "left is forward and right is forward");
   }
   const std::string path = WriteTemp("forward_only.fll", text);
-  auto user = MakeMotionController("fuzzy", MotionLimits{}, path);
+  auto user = MakeMotionController(ControllerKind::kFuzzy, MotionLimits{}, path);
   // Target straight behind: shipped goes backward, the user's goes forward (turning).
   const Pose2 robot{0, 0, 0}, target{-0.3, 0.0, 0.0};
   const WheelCommand a = Shipped()->Drive(robot, target);

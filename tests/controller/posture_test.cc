@@ -52,8 +52,8 @@ void Print(const char* name, const Summary& s) {
 }
 
 TEST(ControllerPosture, BothReachEveryRandomStartAndReportTimeToPosture) {
-  const auto fuzzy = MakeMotionController("fuzzy", MotionLimits{});
-  const auto prop = MakeMotionController("proportional", MotionLimits{});
+  const auto fuzzy = MakeMotionController(ControllerKind::kFuzzy, MotionLimits{});
+  const auto prop = MakeMotionController(ControllerKind::kProportional, MotionLimits{});
   const Summary f = RunAll(*fuzzy);
   const Summary p = RunAll(*prop);
   Print("fuzzy", f);

@@ -57,8 +57,9 @@ void StepRobots(Observation* o, const std::array<WheelCommand, kRobotsPerTeam>& 
 }
 
 TeamStrategy MakeStrategy(const std::string& controller) {
-  return TeamStrategy(StrategyConfig{}, std::shared_ptr<const MotionController>(
-                                            MakeMotionController(controller, MotionLimits{})));
+  return TeamStrategy(StrategyConfig{},
+                      std::shared_ptr<const MotionController>(MakeMotionController(
+                          ParseChoice<ControllerKind>(controller, "controller"), MotionLimits{})));
 }
 
 class ControllerSkill : public ::testing::TestWithParam<std::string> {};
@@ -310,7 +311,7 @@ TEST(ControllerTeam, InvalidInputsAreRefused) {
   StrategyConfig bad;
   bad.dash_duration_s = std::nan("");
   EXPECT_THROW(TeamStrategy(bad, std::shared_ptr<const MotionController>(
-                                     MakeMotionController("fuzzy", MotionLimits{}))),
+                                     MakeMotionController(ControllerKind::kFuzzy, MotionLimits{}))),
                std::invalid_argument);
   EXPECT_STREQ(PhaseName(Phase::kDash), "dash");
 }

@@ -108,9 +108,11 @@ TEST(ControllerProportional, RejectsNanPose) {
 }
 
 TEST(ControllerFactory, UnknownNameThrows) {
-  EXPECT_THROW(MakeMotionController("pid", MotionLimits{}), std::invalid_argument);
-  EXPECT_EQ(MakeMotionController("proportional", MotionLimits{})->name(), "proportional");
-  EXPECT_EQ(MakeMotionController("fuzzy", MotionLimits{})->name(), "fuzzy");
+  EXPECT_THROW(ParseChoice<ControllerKind>("pid", "controller"), std::invalid_argument);
+  EXPECT_EQ(MakeMotionController(ControllerKind::kProportional, MotionLimits{})->kind(),
+            ControllerKind::kProportional);
+  EXPECT_EQ(MakeMotionController(ControllerKind::kFuzzy, MotionLimits{})->kind(),
+            ControllerKind::kFuzzy);
 }
 
 }  // namespace

@@ -1,9 +1,8 @@
 # Unit tests of the match module (no renderer needed except match_test).
 sb_add_test(match_unit_test
-  SOURCES stats_test.cc latency_queue_test.cc summary_test.cc scenario_test.cc metrics_test.cc
-          trajectory_test.cc
+  SOURCES latency_queue_test.cc metrics_test.cc
   LIBS sb::match LABELS match)
-sb_add_test(match_loop_test SOURCES match_test.cc LIBS sb::match LABELS match)
+sb_add_test(match_loop_test SOURCES match_test.cc LIBS sb::match sb::io sb::report LABELS match)
 
 # Scenario regression tests, run through the CLI as a user would.
 # scenario.<name>.<controller>; files listing the controller in expect_fail_with
@@ -27,11 +26,10 @@ foreach(name ${SB_SCENARIOS_ONE})
   set_tests_properties(scenario.${name}.fuzzy PROPERTIES LABELS "match;scenario" TIMEOUT 120)
 endforeach()
 
-add_test(NAME match.shard_merge COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/shard_merge_test.sh $<TARGET_FILE:soccerbench>)
 add_test(NAME match.determinism.truth
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/determinism_test.sh $<TARGET_FILE:soccerbench> truth 20)
 add_test(NAME match.determinism.vision
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/determinism_test.sh $<TARGET_FILE:soccerbench> vision 5)
 add_test(NAME match.cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:soccerbench> ${PROJECT_SOURCE_DIR})
-set_tests_properties(match.shard_merge match.determinism.truth match.determinism.vision match.cli
+set_tests_properties(match.determinism.truth match.determinism.vision match.cli
                      PROPERTIES LABELS "match" TIMEOUT 180)

@@ -61,4 +61,18 @@ test "$(grep -c -E '^ +(0|70) ' "$dir/sweep.txt")" -eq 2
 "$bin" bench --drill shoot --trials 4 --time-limit 3 --json > "$dir/drill.json"
 grep -q '"wilson95"' "$dir/drill.json"
 grep -q '"proportional"' "$dir/drill.json"
+
+# Collinear calibration points: refused with exit 2 for every model.
+printf 'points:\n' > "$dir/line.yaml"
+for k in 0 1 2 3 4 5 6 7; do echo "  - {u: $((50 + 60 * k)), v: $((40 + 45 * k)), x: 0.$k, y: 0.$k}" >> "$dir/line.yaml"; done
+for m in bilinear homography camera; do
+  set +e
+  "$bin" calibrate --points "$dir/line.yaml" --model "$m" --out "$dir/c.yaml" 2> "$dir/cal.txt"
+  rc=$?
+  set -e
+  test "$rc" -eq 2
+  grep -q "collinear" "$dir/cal.txt"
+  test ! -e "$dir/c.yaml"
+done
+echo "cli: calibration refusals ok"
 echo "cli: ok"

@@ -4,7 +4,8 @@
 
 #include <cmath>
 
-#include "match/trajectory.h"
+#include "io/record.h"
+#include "report/trajectory.h"
 
 namespace sb::match {
 namespace {
@@ -30,14 +31,12 @@ TEST(MatchConfigTest, OptionsReachEveryModule) {
   EXPECT_DOUBLE_EQ(c.camera.imperfections.noise_sigma, 7.0);
   EXPECT_DOUBLE_EQ(c.camera.model.tilt_deg, 4.0);
   EXPECT_DOUBLE_EQ(c.vision.period_s, 0.040);
-  EXPECT_DOUBLE_EQ(c.predictor.period_s, 0.040);
-  o.yellow_controller = "pid";
+  o.latency_ms = -1;
   EXPECT_THROW(BuildMatchConfig(o), std::invalid_argument);
 }
 
 TEST(MatchConfigTest, PlacementLeavesUnlistedRobotsOff) {
   MatchOptions o = Truth(1);
-  o.initial.kickoff = false;
   o.initial.explicit_robots = true;
   RobotSetup r;
   r.id = {TeamColor::kBlue, 2};
@@ -53,7 +52,7 @@ TEST(MatchConfigTest, PlacementLeavesUnlistedRobotsOff) {
 TEST(MatchLoopTest, SameSeedSameMatchDifferentSeedDifferent) {
   const MatchConfig c = BuildMatchConfig(Truth(8));
   const MatchResult a = RunMatch(c, 7), b = RunMatch(c, 7), d = RunMatch(c, 8);
-  EXPECT_EQ(ToJson(a, false).dump(), ToJson(b, false).dump());
+  EXPECT_EQ(io::ToJson({{}, a}, false).dump(), io::ToJson({{}, b}, false).dump());
   EXPECT_EQ(a.final_hash, b.final_hash);
   EXPECT_NE(a.final_hash, d.final_hash);
   // 8 s at T = 35 ms: frames at 0, 35, ..., 7980 ms.
@@ -79,7 +78,6 @@ TEST(MatchLoopTest, ActuationLatencyDelaysTheFirstMovement) {
     MatchOptions o = Truth(1.0);
     o.referee = false;
     o.latency_ms = latency[k];
-    o.initial.kickoff = false;
     o.initial.explicit_robots = true;
     RobotSetup r;
     r.id = {TeamColor::kYellow, 1};
@@ -99,10 +97,9 @@ TEST(MatchLoopTest, ActuationLatencyDelaysTheFirstMovement) {
 
 TEST(MatchLoopTest, GoalIsCountedForTheRightTeamAndPlayRestarts) {
   MatchOptions o = Truth(3.0);
-  o.initial.kickoff = false;
   o.initial.explicit_robots = true;
   o.initial.ball = BallState{{0.45, 0.0}, {1.5, 0.0}};  // into the right goal: yellow's
-  TrajectoryRecorder rec;
+  report::TrajectoryRecorder rec;
   const MatchResult r = RunMatch(BuildMatchConfig(o), 3, &rec);
   ASSERT_EQ(r.goals.size(), 1u);
   EXPECT_EQ(r.goals[0].scorer, TeamColor::kYellow);
@@ -111,9 +108,38 @@ TEST(MatchLoopTest, GoalIsCountedForTheRightTeamAndPlayRestarts) {
   EXPECT_EQ(r.home.goals, 1);
   EXPECT_EQ(r.away.goals, 0);
   EXPECT_EQ(r.kickoffs, 1);
-  EXPECT_EQ(r.home.shots_on_target, 1);  // credited although no robot kicked
+  // No robot touched the ball: a goal, but no shot (shots are touches).
+  EXPECT_EQ(r.home.shots, 0);
+  EXPECT_EQ(r.home.shots_on_target, 0);
   ASSERT_EQ(rec.breaks().size(), 1u);
   ASSERT_EQ(rec.goals().size(), 1u);
+}
+
+// The predictor is scored at every latency, including those below half a period
+// (before the fix latency < 17 ms gave n = 0 and an rmse of 0).
+TEST(MatchLoopTest, PredictorErrorIsMeasuredAtEveryLatency) {
+  for (const int latency : {0, 10, 17, 35, 70, 140}) {
+    MatchOptions o = Truth(6.0);
+    o.latency_ms = latency;
+    const MatchResult r = RunMatch(BuildMatchConfig(o), 4);
+    EXPECT_GT(r.predictor_mm.n, 100) << latency;
+    EXPECT_GT(r.predictor_mm.rmse, 0.0) << latency;
+    // With 1 mm measurement noise the estimate at the capture tick is within a few mm.
+    if (latency == 0) {
+      EXPECT_LT(r.predictor_mm.p95, 10.0);
+    }
+  }
+}
+
+TEST(MatchLoopTest, EachHalfIsKickedOffByTheOtherTeam) {
+  for (const TeamColor first : {TeamColor::kYellow, TeamColor::kBlue}) {
+    MatchOptions o = Truth(4.0);
+    o.two_halves = true;
+    o.initial.kicking_team = first;
+    const MatchResult r = RunMatch(BuildMatchConfig(o), 2);
+    EXPECT_EQ(r.half_kickoffs, (std::vector<TeamColor>{first, Opponent(first)}));
+  }
+  EXPECT_EQ(RunMatch(BuildMatchConfig(Truth(1.0)), 2).half_kickoffs.size(), 1u);
 }
 
 TEST(MatchLoopTest, TruthModeNoiseShowsInTheMeasurementError) {
@@ -135,7 +161,7 @@ TEST(MatchLoopTest, VisionModeMeasuresAgainstTruthAndIsDeterministic) {
   const MatchConfig c = BuildMatchConfig(o);
   const MatchResult a = RunMatch(c, 9);
   const MatchResult b = RunMatch(c, 9);
-  EXPECT_EQ(ToJson(a, false).dump(), ToJson(b, false).dump());
+  EXPECT_EQ(io::ToJson({{}, a}, false).dump(), io::ToJson({{}, b}, false).dump());
   EXPECT_EQ(a.frames, 43);
   EXPECT_GT(a.vision.ball_found_rate, 0.97);
   EXPECT_LT(a.vision.ball_mm.p95, 6.0);

@@ -45,7 +45,7 @@ Errors RunFilter(const std::string& name, const Truth& truth, int frames, double
   for (int seed = 0; seed < kSeeds; ++seed) {
     Rng rng(Derive(stream, static_cast<std::uint64_t>(seed)));
     const std::vector<Vec2> z = Measure(truth, frames, kT, kSigma, rng);
-    auto p = MakeBallPredictor(name, config);
+    auto p = MakeBallPredictor(ParseChoice<PredictorKind>(name, "predictor"), config);
     for (int k = 0; k < frames; ++k) {
       const double t = k * kT;
       p->Update(z[k], t);

@@ -24,7 +24,7 @@ Pose2 CircleTruth(double t) {
 
 TEST(RobotFilter, HeadingAcrossPlusMinusPiDoesNotJump) {
   Rng rng(Derive(5, 5));
-  RobotFilter f(kT);
+  RobotFilter f;
   double prev_theta = 0.0;
   int crossings = 0;
   for (int k = 0; k < 150; ++k) {  // 5.25 s: two crossings of ±π
@@ -84,7 +84,7 @@ TEST(RobotFilter, NanSafeMissingFramesAndPlacement) {
   f.Update(Pose2{-0.5, 0.3, 1.0}, 13 * kT);
   EXPECT_EQ(f.pose().x, -0.5);
   EXPECT_EQ(f.twist(), Twist{});
-  EXPECT_THROW(RobotFilter(RobotFilterConfig{.period_s = -1.0}), std::invalid_argument);
+  EXPECT_THROW(RobotFilter(RobotFilterConfig{.g_pos = -1.0}), std::invalid_argument);
 }
 
 }  // namespace

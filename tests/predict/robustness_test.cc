@@ -37,7 +37,10 @@ class Robustness : public ::testing::TestWithParam<std::string> {
     Rng rng(Derive(77, 1));
     return Measure(Truth, frames, kT, 0.002, rng);
   }
-  std::unique_ptr<BallPredictor> Make() { return MakeBallPredictor(GetParam(), PredictorConfig{}); }
+  std::unique_ptr<BallPredictor> Make() {
+    return MakeBallPredictor(ParseChoice<PredictorKind>(GetParam(), "predictor"),
+                             PredictorConfig{});
+  }
 };
 
 TEST_P(Robustness, MissingFramesPredictOnly) {
@@ -135,7 +138,7 @@ TEST_P(Robustness, ResetAndUninitialisedState) {
   p->Reset();
   EXPECT_FALSE(p->initialized());
   EXPECT_EQ(p->stats(), PredictorStats{});
-  EXPECT_EQ(p->name(), GetParam());
+  EXPECT_STREQ(ChoiceName(p->kind()), GetParam().c_str());
 }
 
 TEST_P(Robustness, LatencyCompensationRollsForward) {
@@ -161,14 +164,14 @@ INSTANTIATE_TEST_SUITE_P(BothFilters, Robustness, ::testing::Values("gh", "kalma
                          [](const auto& info) { return info.param; });
 
 TEST(MakeBallPredictor, UnknownNameAndBadConfigThrow) {
-  EXPECT_THROW(MakeBallPredictor("particle", PredictorConfig{}), std::invalid_argument);
+  EXPECT_THROW(ParseChoice<PredictorKind>("particle", "predictor"), std::invalid_argument);
   PredictorConfig c;
   c.g = 1.5;
-  EXPECT_THROW(MakeBallPredictor("gh", c), std::invalid_argument);
+  EXPECT_THROW(MakeBallPredictor(PredictorKind::kGh, c), std::invalid_argument);
   c = PredictorConfig{};
   c.meas_sigma_m = kNan;
   try {
-    MakeBallPredictor("kalman", c);
+    MakeBallPredictor(PredictorKind::kKalman, c);
     ADD_FAILURE() << "no throw";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("meas_sigma_m"), std::string::npos);

@@ -23,7 +23,7 @@ TEST_P(StoppingTest, DistanceAndTimeMatchCoulombModel) {
   c.field.width_m = 20.0;
   const double v0 = GetParam();
   const double a = c.ball.rolling_decel_mps2;
-  Sim sim(c, 1);
+  Sim sim(c);
   const Vec2 start{0.0, -8.0};
   sim.SetState(EmptyState(start, {0.0, v0}));
   std::int64_t ticks = 0;
@@ -46,7 +46,7 @@ INSTANTIATE_TEST_SUITE_P(Speeds, StoppingTest, ::testing::Values(0.5, 1.0, 2.0))
 
 // Runs the ball into the top wall; returns (velocity just before, just after).
 std::pair<Vec2, Vec2> Bounce(const SimConfig& c, Vec2 vel) {
-  Sim sim(c, 1);
+  Sim sim(c);
   sim.SetState(EmptyState({0.0, 0.55}, vel));
   Vec2 before = vel;
   for (int k = 0; k < 2000; ++k) {
@@ -92,7 +92,7 @@ TEST(BallTest, OtherRestitutionIsHonoured) {
 
 TEST(BallTest, BallBouncesOffARobot) {
   const SimConfig c = PhysicsOnly();
-  Sim sim(c, 1);
+  Sim sim(c);
   WorldState s = EmptyState({-0.3, 0.0}, {1.0, 0.0});
   s.robots[0].active = true;
   s.robots[0].pose = {0.0, 0.0, 0.0};

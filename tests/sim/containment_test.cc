@@ -41,7 +41,7 @@ void ExpectInside(const Sim& sim, std::int64_t shot) {
 // corners, posts and the goals' insides.
 void RandomShots(const SimConfig& c, int shots, double min_speed, double max_speed,
                  std::uint64_t seed) {
-  Sim sim(c, seed);
+  Sim sim(c);
   Rng rng(Derive(seed, 1));
   WorldState s = EmptyState();
   sim.SetState(s);
@@ -85,7 +85,7 @@ TEST(ContainmentTest, RobotsDrivenIntoWallsAndCornersStayInside) {
   const std::array<Vec2, 6> targets = {
       {{0.9, 0.7}, {-0.9, 0.7}, {0.9, -0.7}, {-0.9, -0.7}, {0.9, 0.0}, {-0.9, 0.0}}};
   for (int round = 0; round < 4; ++round) {
-    Sim sim(c, 3);
+    Sim sim(c);
     WorldState s = EmptyState({0.0, 0.3});
     for (int i = 0; i < kNumRobots; ++i) {
       RobotState& r = s.robots[i];
@@ -109,7 +109,7 @@ TEST(ContainmentTest, ChaoticPlayStaysInside) {
   // Six robots chasing the ball with random wander, flat-out random spins,
   // ball squeezed against walls: 60 s of it.
   const SimConfig c = PhysicsOnly();
-  Sim sim(c, 11);
+  Sim sim(c);
   DemoDriver driver(c, 11, 0.5);
   for (int k = 0; k < 60000; ++k) {
     sim.Step(driver.Commands(sim.state()));

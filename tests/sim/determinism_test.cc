@@ -33,7 +33,7 @@ class RandomCommands {
 
 TEST(DeterminismTest, TwoWorldsSideBySideAreIdenticalEveryTick) {
   const SimConfig c;
-  Sim a(c, 42), b(c, 42);
+  Sim a(c), b(c);
   DemoDriver da(c, 42, 0.4), db(c, 42, 0.4);
   for (int k = 0; k < 20000; ++k) {
     const StepEvents ea = a.Step(da.Commands(a.state()));
@@ -47,7 +47,7 @@ TEST(DeterminismTest, TwoWorldsSideBySideAreIdenticalEveryTick) {
 TEST(DeterminismTest, SetStateRestartsIdentically) {
   // Two fresh worlds given the same placed state evolve identically.
   const SimConfig c;
-  Sim a(c, 5), b(c, 5);
+  Sim a(c), b(c);
   WorldState s = KickoffState(c, TeamColor::kBlue, false);
   s.ball = {{0.2, -0.1}, {-1.5, 0.7}};
   a.SetState(s);
@@ -65,11 +65,13 @@ TEST(DeterminismTest, SetStateRestartsIdentically) {
 // If the physics changes on purpose, regenerate with
 //   ctest --test-dir build/<dir> -R DeterminismTest.ChaoticRunHashIsPinned --output-on-failure
 // and copy the printed hash here (say why in the change).
-constexpr std::uint64_t kChaoticRunHash = 0x3c85575b27a183d9ull;
+// 2026-12: WorldState gained first_kickoff (hashed), so the hash changed; the
+// trajectory did not.
+constexpr std::uint64_t kChaoticRunHash = 0x982c3cc65d85b8f9ull;
 
 TEST(DeterminismTest, ChaoticRunHashIsPinned) {
   const SimConfig c;
-  Sim sim(c, 2026);
+  Sim sim(c);
   RandomCommands cmds(2026);
   Rng kicks(Derive(2026, 3));
   int events = 0;

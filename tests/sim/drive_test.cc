@@ -46,7 +46,7 @@ Pose2 Analytic(const Pose2& p0, const WheelCommand& w, double track, double t) {
 
 void ExpectFollowsEq1(const Pose2& p0, const WheelCommand& w) {
   const SimConfig c = IdealRobot();
-  Sim sim(c, 1);
+  Sim sim(c);
   sim.SetState(OneRobot(p0));
   std::array<WheelCommand, kNumRobots> cmd{};
   cmd[0] = w;
@@ -78,7 +78,7 @@ TEST(DriveTest, MotorLagIsFirstOrder) {
   c.robot.wheel_friction = 1000.0;  // grip never limits: only the motor lag shows
   const double tau = c.robot.motor_time_constant_s;
   const int tau_ticks = static_cast<int>(std::lround(tau / kTickSeconds));
-  Sim sim(c, 1);
+  Sim sim(c);
   sim.SetState(OneRobot({-0.5, 0.0, 0.0}));
   std::array<WheelCommand, kNumRobots> cmd{};
   cmd[0] = {1.0, 1.0};
@@ -98,7 +98,7 @@ TEST(DriveTest, MotorLagIsFirstOrder) {
 
 TEST(DriveTest, CommandsAreSaturatedAtTopSpeed) {
   const SimConfig c = PhysicsOnly();
-  Sim sim(c, 1);
+  Sim sim(c);
   sim.SetState(OneRobot({-0.6, 0.0, 0.0}));
   std::array<WheelCommand, kNumRobots> cmd{};
   cmd[0] = {50.0, 50.0};
@@ -112,7 +112,7 @@ TEST(DriveTest, CommandsAreSaturatedAtTopSpeed) {
 TEST(DriveTest, TractionLimitsAcceleration) {
   // Default grip (mu = 0.8): the motor wants ~40 m/s^2, friction allows mu * g.
   const SimConfig c = PhysicsOnly();
-  Sim sim(c, 1);
+  Sim sim(c);
   sim.SetState(OneRobot({-0.6, 0.0, 0.0}));
   std::array<WheelCommand, kNumRobots> cmd{};
   cmd[0] = {1.2, 1.2};
@@ -133,7 +133,7 @@ TEST(DriveTest, PushedRobotSkidsSideways) {
   // Yellow 0 drives flat out into the side of blue 0, which holds its wheels
   // at zero. Pushes are forces through Box2D contacts, so blue 0 must slide.
   const SimConfig c = PhysicsOnly();
-  Sim sim(c, 1);
+  Sim sim(c);
   WorldState s = EmptyState({0.0, -0.5});
   RobotState& pusher = s.robots[0];
   pusher.active = true;
@@ -154,7 +154,7 @@ TEST(DriveTest, PushedRobotSkidsSideways) {
 
 TEST(DriveTest, HeadOnPushMovesAStalledRobot) {
   const SimConfig c = PhysicsOnly();
-  Sim sim(c, 1);
+  Sim sim(c);
   WorldState s = EmptyState({0.0, -0.5});
   s.robots[0].active = true;
   s.robots[0].pose = {-0.25, 0.0, 0.0};

@@ -25,7 +25,7 @@ std::string ErrorOf(F&& f) {
 }
 
 TEST(InputTest, NonFiniteCommandsAreRejectedNamingTheRobot) {
-  Sim sim(SimConfig{}, 1);
+  Sim sim(SimConfig{});
   const WorldState before = sim.state();
   std::array<WheelCommand, kNumRobots> cmd{};
   cmd[4].right_mps = kNaN;
@@ -40,7 +40,7 @@ TEST(InputTest, NonFiniteCommandsAreRejectedNamingTheRobot) {
 }
 
 TEST(InputTest, NonFiniteStateIsRejectedNamingTheField) {
-  Sim sim(SimConfig{}, 1);
+  Sim sim(SimConfig{});
   const WorldState good = sim.state();
   WorldState s = good;
   s.robots[3].pose.x = kNaN;
@@ -61,7 +61,7 @@ TEST(InputTest, NonFiniteStateIsRejectedNamingTheField) {
 }
 
 TEST(InputTest, BodiesOutsideThePitchAreRejected) {
-  Sim sim(SimConfig{}, 1);
+  Sim sim(SimConfig{});
   WorldState s = sim.state();
   s.ball.pos = {0.0, 0.7};
   EXPECT_NE(ErrorOf([&] { sim.SetState(s); }).find("ball.pos"), std::string::npos);
@@ -75,7 +75,7 @@ TEST(InputTest, BodiesOutsideThePitchAreRejected) {
 }
 
 TEST(InputTest, WheelSpeedAboveTopSpeedIsRejected) {
-  Sim sim(SimConfig{}, 1);
+  Sim sim(SimConfig{});
   WorldState s = sim.state();
   s.robots[0].wheel.right_mps = 3.0;
   EXPECT_NE(ErrorOf([&] { sim.SetState(s); }).find("robots[0].wheel"), std::string::npos);
@@ -85,7 +85,7 @@ TEST(InputTest, BadConfigNamesTheField) {
   SimConfig c;
   c.robot.mass_kg = -1.0;
   EXPECT_EQ(ErrorOf([&] { c.Validate(); }), "robot.mass_kg must be > 0 (got -1)");
-  EXPECT_EQ(ErrorOf([&] { Sim sim(c, 1); }), "robot.mass_kg must be > 0 (got -1)");
+  EXPECT_EQ(ErrorOf([&] { Sim sim(c); }), "robot.mass_kg must be > 0 (got -1)");
   c = SimConfig{};
   c.ball.rolling_decel_mps2 = kNaN;
   EXPECT_EQ(ErrorOf([&] { c.Validate(); }), "ball.rolling_decel_mps2 is NaN");

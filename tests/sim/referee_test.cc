@@ -43,7 +43,7 @@ class GoalTest : public ::testing::TestWithParam<GoalCase> {};
 
 TEST_P(GoalTest, BallRolledIntoGoalScoresOnceForTheRightSide) {
   const GoalCase gc = GetParam();
-  Sim sim(SimConfig{}, 1);
+  Sim sim(SimConfig{});
   WorldState s = EmptyState({gc.direction * 0.45, 0.05}, {gc.direction * 1.0, 0.0});
   s.yellow_defends_left = gc.yellow_defends_left;
   sim.SetState(s);
@@ -70,7 +70,7 @@ TEST(RefereeTest, PostHitIsNoGoal) {
   const SimConfig c;
   for (const double side : {-1.0, 1.0}) {
     for (const double y_sign : {-1.0, 1.0}) {
-      Sim sim(c, 1);
+      Sim sim(c);
       // Centre line 1 cm outside the post: the ball clips the post and bounces out.
       const double y = y_sign * (c.field.HalfGoal() + 0.01);
       sim.SetState(EmptyState({side * 0.4, y}, {side * 1.5, 0.0}));
@@ -84,7 +84,7 @@ TEST(RefereeTest, PostHitIsNoGoal) {
 TEST(RefereeTest, GoalNeedsTheWholeBallOverTheLine) {
   const SimConfig c;
   const double hl = c.field.HalfLength(), r = c.ball.radius_m;
-  Sim sim(c, 1);
+  Sim sim(c);
   sim.SetState(EmptyState({hl + 0.9 * r, 0.0}));  // most of it over, not all
   EXPECT_EQ(RunIdle(sim, 100).goals, 0);
   sim.SetState(EmptyState({hl + r + 0.001, 0.0}));
@@ -93,7 +93,7 @@ TEST(RefereeTest, GoalNeedsTheWholeBallOverTheLine) {
 
 TEST(RefereeTest, KickoffAfterGoalPlacesVsssPositions) {
   const SimConfig c;
-  Sim sim(c, 1);
+  Sim sim(c);
   WorldState s = KickoffState(c, TeamColor::kYellow, true);
   s.ball = {{0.6, 0.05}, {1.5, 0.0}};  // past the blue goalkeeper's reach? it is at y 0
   s.robots[3].pose.y = 0.3;            // move the blue keeper out of the way
@@ -107,6 +107,7 @@ TEST(RefereeTest, KickoffAfterGoalPlacesVsssPositions) {
   WorldState want = KickoffState(c, TeamColor::kBlue, true);
   want.tick = sim.state().tick;
   want.score = {1, 0};
+  want.first_kickoff = TeamColor::kYellow;  // the match's first kickoff is remembered
   EXPECT_EQ(sim.state(), want);
   const RobotState& blue_attacker = sim.state().robot({TeamColor::kBlue, 2});
   const RobotState& yellow_attacker = sim.state().robot({TeamColor::kYellow, 2});
@@ -131,7 +132,7 @@ TEST(RefereeTest, KickoffStateKeepsTeamsInTheirHalves) {
 
 TEST(RefereeTest, StuckBallBecomesFreeBallAtNearestMark) {
   SimConfig c;
-  Sim sim(c, 1);
+  Sim sim(c);
   WorldState s = EmptyState({0.1, 0.3});
   // A robot standing on the mark must be moved clear.
   s.robots[4].active = true;
@@ -157,7 +158,7 @@ TEST(RefereeTest, StuckBallBecomesFreeBallAtNearestMark) {
 TEST(RefereeTest, PinnedJitteringBallCountsAsStuck) {
   SimConfig c;
   c.referee.stuck_ticks = 3000;
-  Sim sim(c, 1);
+  Sim sim(c);
   // A robot holds the ball against the top wall, pushing into it.
   WorldState s = EmptyState({0.0, c.field.HalfWidth() - c.ball.radius_m});
   s.robots[0].active = true;
@@ -173,7 +174,7 @@ TEST(RefereeTest, PinnedJitteringBallCountsAsStuck) {
 TEST(RefereeTest, MovingBallIsNotStuck) {
   SimConfig c;
   c.referee.stuck_ticks = 2000;
-  Sim sim(c, 1);
+  Sim sim(c);
   sim.SetState(EmptyState({0.0, -0.3}, {0.0, 0.5}));
   for (int k = 0; k < 1000; ++k) EXPECT_FALSE(sim.Step(Stop()).free_ball);
   EXPECT_LT(sim.stuck_ticks(), 1000);
@@ -183,7 +184,7 @@ TEST(RefereeTest, HalfTimeSwitchesSidesAndFullTimeIsSignalled) {
   SimConfig c;
   c.referee.half_ticks = 1000;
   c.referee.switch_sides_at_half = true;
-  Sim sim(c, 1);
+  Sim sim(c);
   int half_times = 0, full_times = 0;
   for (int k = 1; k <= 2500; ++k) {
     const StepEvents ev = sim.Step(Stop());
@@ -196,6 +197,7 @@ TEST(RefereeTest, HalfTimeSwitchesSidesAndFullTimeIsSignalled) {
       WorldState want = KickoffState(c, TeamColor::kBlue, false);
       want.tick = 1000;
       want.half = 2;
+      want.first_kickoff = TeamColor::kYellow;
       EXPECT_EQ(sim.state(), want);
     }
     if (ev.full_time) {
@@ -207,11 +209,30 @@ TEST(RefereeTest, HalfTimeSwitchesSidesAndFullTimeIsSignalled) {
   EXPECT_EQ(full_times, 1);
 }
 
+// The team that did not kick off the first half kicks off the second, whichever it is
+// (before the fix the second half always went to blue).
+TEST(RefereeTest, SecondHalfKickoffGoesToTheOtherTeam) {
+  for (const TeamColor first : {TeamColor::kYellow, TeamColor::kBlue}) {
+    SimConfig c;
+    c.referee.half_ticks = 500;
+    Sim sim(c);
+    sim.SetState(KickoffState(c, first, true));
+    bool half_time = false;
+    for (int k = 1; k <= 500; ++k) half_time = half_time || sim.Step(Stop()).half_time;
+    ASSERT_TRUE(half_time);
+    WorldState want = KickoffState(c, Opponent(first), true);
+    want.tick = 500;
+    want.half = 2;
+    want.first_kickoff = first;
+    EXPECT_EQ(sim.state(), want) << TeamName(first) << " kicked off the first half";
+  }
+}
+
 TEST(RefereeTest, DisabledRefereeNeverIntervenes) {
   SimConfig c;
   c.referee.enabled = false;
   c.referee.stuck_ticks = 100;
-  Sim sim(c, 1);
+  Sim sim(c);
   sim.SetState(EmptyState({0.8, 0.0}));  // at rest inside the goal
   const Tally t = RunIdle(sim, 2000);
   EXPECT_EQ(t.goals + t.kickoffs + t.free_balls, 0);

@@ -14,20 +14,11 @@ if(SB_WITH_OSMESA)
     LABELS vision)
 endif()
 
-# The vision file readers (match/vision_io.cc) built on their own, so these
-# tests need neither the rest of sb::match nor the modules it links.
-sb_add_test(vision_io_test
-  SOURCES vision_io_test.cc ${PROJECT_SOURCE_DIR}/match/vision_io.cc
-          ${PROJECT_SOURCE_DIR}/match/yaml_util.cc
-  LIBS sb::vision sb_vision_testing yaml-cpp
-  LABELS vision)
-
 # The CLI end to end (needs the whole soccerbench binary).
 if(TARGET soccerbench)
   sb_add_test(vision_cli_test
-    SOURCES cli_test.cc ${PROJECT_SOURCE_DIR}/match/vision_io.cc
-            ${PROJECT_SOURCE_DIR}/match/yaml_util.cc
-    LIBS sb::vision sb_vision_testing yaml-cpp nlohmann_json::nlohmann_json OpenCV::imgcodecs
+    SOURCES cli_test.cc
+    LIBS sb::io sb_vision_testing nlohmann_json::nlohmann_json OpenCV::imgcodecs
     LABELS vision)
   target_compile_definitions(vision_cli_test PRIVATE SB_SOCCERBENCH="$<TARGET_FILE:soccerbench>")
   add_dependencies(vision_cli_test soccerbench)

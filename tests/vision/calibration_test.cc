@@ -62,8 +62,8 @@ TEST(CalibrationTest, AllModelsExactForStraightDownUndistortedCamera) {
   const std::vector<PointPair> pts = Landmarks(truth, FieldGeometry{});
   for (CalibModel m : {CalibModel::kBilinear, CalibModel::kHomography, CalibModel::kCamera}) {
     const Calibration c = Calibration::Fit(pts, m, {640, 480});
-    EXPECT_LT(c.rms_mm(), 0.01) << CalibModelName(m);
-    EXPECT_LT(c.RmsMm(Probe(truth, 0.0)), 0.02) << CalibModelName(m);
+    EXPECT_LT(c.rms_mm(), 0.01) << ChoiceName(m);
+    EXPECT_LT(c.RmsMm(Probe(truth, 0.0)), 0.02) << ChoiceName(m);
   }
 }
 
@@ -118,8 +118,8 @@ TEST(CalibrationTest, WorldToImageInvertsEachModel) {
          {cv::Point2d(100, 80), cv::Point2d(320, 240), cv::Point2d(600, 400)}) {
       const Vec2 w = c.ImageToWorld(px, 0.0);
       const cv::Point2d back = c.WorldToImage({w.x, w.y, 0.0});
-      EXPECT_NEAR(back.x, px.x, 1e-6) << CalibModelName(m);
-      EXPECT_NEAR(back.y, px.y, 1e-6) << CalibModelName(m);
+      EXPECT_NEAR(back.x, px.x, 1e-6) << ChoiceName(m);
+      EXPECT_NEAR(back.y, px.y, 1e-6) << ChoiceName(m);
     }
   }
 }
@@ -143,6 +143,48 @@ TEST(CalibrationTest, FromParamsRoundTripsAndRejectsBadParams) {
   EXPECT_THROW(Calibration::FromParams(hom), std::invalid_argument);
 }
 
+// The rank of the bilinear design matrix is checked (cv::solve alone never fails).
+TEST(CalibrationTest, BilinearFitRefusesPointsThatLeaveACoefficientOpen) {
+  std::vector<PointPair> line, column, grid;
+  for (int k = 0; k < 8; ++k) {
+    line.push_back({50.0 + 60 * k, 40.0 + 45 * k, -0.7 + 0.2 * k, -0.6 + 0.17 * k});  // v = a + b u
+    column.push_back({320.0, 30.0 + 50 * k, 0.0, -0.6 + 0.17 * k});                   // u constant
+  }
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j)
+      grid.push_back({100.0 + 200 * i, 80.0 + 160 * j, -0.6 + 0.6 * i, 0.5 - 0.5 * j});
+  }
+  for (const auto* pts : {&line, &column}) {
+    for (const CalibModel m :
+         {CalibModel::kBilinear, CalibModel::kHomography, CalibModel::kCamera}) {
+      try {
+        Calibration::Fit(*pts, m, {640, 480});
+        FAIL() << "degenerate points accepted by " << ChoiceName(m);
+      } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("collinear"), std::string::npos) << e.what();
+      }
+    }
+  }
+  // Points that span the image yet leave a bilinear coefficient open: all but one on
+  // the row v = 100, so 1, u, v and uv satisfy one linear relation on every point
+  // (rank 3 of 4); only the rank check catches this.
+  std::vector<PointPair> ruled;
+  for (int k = 0; k < 6; ++k) {
+    const double u = 100.0 + 80 * k;
+    ruled.push_back({u, 100.0, -0.6 + 0.2 * k, 0.4});
+    ruled.push_back({u, 100.0, -0.6 + 0.2 * k, 0.4});  // each twice: still rank 2 in v
+  }
+  ruled.push_back({300.0, 300.0, 0.0, -0.3});  // one point off the line: v takes two values
+  try {
+    Calibration::Fit(ruled, CalibModel::kBilinear, {640, 480});
+    FAIL() << "rank-deficient bilinear design accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("bilinear fit is degenerate"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_NO_THROW(Calibration::Fit(grid, CalibModel::kBilinear, {640, 480}));
+}
+
 TEST(CalibrationTest, FitRejectsTooFewOrNonFinitePoints) {
   std::vector<PointPair> three = {{0, 0, 0, 0}, {1, 0, 1, 0}, {0, 1, 0, 1}};
   EXPECT_THROW(Calibration::Fit(three, CalibModel::kBilinear, {640, 480}), std::invalid_argument);
@@ -151,8 +193,8 @@ TEST(CalibrationTest, FitRejectsTooFewOrNonFinitePoints) {
   std::vector<PointPair> nan = Landmarks(TrueCamera(), FieldGeometry{});
   nan[3].u = NAN;
   EXPECT_THROW(Calibration::Fit(nan, CalibModel::kHomography, {640, 480}), std::invalid_argument);
-  EXPECT_THROW(ParseCalibModel("affine"), std::invalid_argument);
-  EXPECT_EQ(ParseCalibModel("camera"), CalibModel::kCamera);
+  EXPECT_THROW(ParseChoice<CalibModel>("affine", "model"), std::invalid_argument);
+  EXPECT_EQ(ParseChoice<CalibModel>("camera", "model"), CalibModel::kCamera);
 }
 
 }  // namespace

@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "match/vision_io.h"
+#include "io/vision_io.h"
 #include "tests/cli_fixture.h"
 #include "tests/vision/synthetic.h"
 
@@ -24,9 +24,9 @@ using CliTest = sb::clitest::CliFixture;
 
 TEST_F(CliTest, CalibrateThenDetectASequence) {
   const Calibration truth = testing::TrueCamera(2.0, 5.0, -0.06, 0.0);
-  match::PointFile pf;
+  io::PointFile pf;
   pf.points = testing::Landmarks(truth, FieldGeometry{});
-  match::SavePointFile(P("points.yaml"), pf);
+  io::SavePointFile(P("points.yaml"), pf);
   std::string out, err;
   ASSERT_EQ(Run("calibrate --points " + P("points.yaml") +
                     " --model camera --image-size 640x480 "
@@ -36,7 +36,7 @@ TEST_F(CliTest, CalibrateThenDetectASequence) {
             0)
       << err;
   EXPECT_NE(out.find("residual RMS"), std::string::npos) << out;
-  EXPECT_EQ(match::LoadCalibration(P("calib.yaml")).model(), CalibModel::kCamera);
+  EXPECT_EQ(io::LoadCalibration(P("calib.yaml")).model(), CalibModel::kCamera);
 
   // Three frames of a rolling ball and one robot; a missing file in between.
   std::vector<Vec2> balls;

@@ -107,12 +107,12 @@ std::vector<Stats> RunMatch(const camera::CameraConfig& cc, double seconds, std:
     const Calibration cal = Calibration::Fit(pts, m, size);
     pipes.push_back(std::make_unique<VisionPipeline>(vc, cal));
     Stats s;
-    s.name = CalibModelName(m);
+    s.name = ChoiceName(m);
     s.fit_rms_mm = cal.rms_mm();
     stats.push_back(s);
   }
   sim::SimConfig sc;
-  sim::Sim sim(sc, seed);
+  sim::Sim sim(sc);
   sim.SetState(sim::KickoffState(sc, TeamColor::kYellow, true));
   sim::DemoDriver driver(sc, seed + 1, 0.3);
   const int frames = static_cast<int>(seconds * 1000.0 / kPeriodTicks);

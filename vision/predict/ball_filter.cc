@@ -20,7 +20,6 @@ bool NonNeg(double v) { return std::isfinite(v) && v >= 0.0; }
 }  // namespace
 
 void PredictorConfig::Validate() const {
-  Require(Pos(period_s), "period_s", "must be finite and > 0");
   Require(std::isfinite(g) && g > 0.0 && g <= 1.0, "g", "must be in (0, 1]");
   // Stability triangle of the g-h filter: 0 < g, 0 < h, 2g + h < 4.
   Require(std::isfinite(h) && h > 0.0 && 2.0 * g + h < 4.0, "h", "must be > 0 with 2g + h < 4");
@@ -46,11 +45,15 @@ void PredictorConfig::Validate() const {
   Require(NonNeg(field.goal_depth_m), "field.goal_depth_m", "must be finite and >= 0");
 }
 
-std::unique_ptr<BallPredictor> MakeBallPredictor(const std::string& name,
+std::unique_ptr<BallPredictor> MakeBallPredictor(PredictorKind kind,
                                                  const PredictorConfig& config) {
-  if (name == "gh") return std::make_unique<GhBallFilter>(config);
-  if (name == "kalman") return std::make_unique<KalmanBallFilter>(config);
-  throw std::invalid_argument("unknown ball predictor '" + name + "' (expected gh or kalman)");
+  switch (kind) {
+    case PredictorKind::kGh:
+      return std::make_unique<GhBallFilter>(config);
+    case PredictorKind::kKalman:
+      return std::make_unique<KalmanBallFilter>(config);
+  }
+  throw std::invalid_argument("MakeBallPredictor: unknown predictor kind");
 }
 
 std::vector<Vec2> Forecast(const BallPredictor& predictor, double t0_s, double dt_s, int n) {

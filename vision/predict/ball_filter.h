@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "common/choice.h"
 #include "common/field.h"
 #include "common/types.h"
 #include "common/world_state.h"
@@ -24,11 +25,16 @@ namespace sb::predict {
 /// Benedict-Bordner relation h = g²/(2 - g) (optimal for a velocity step, see notes).
 constexpr double BenedictBordnerH(double g) { return g * g / (2.0 - g); }
 
+/// The ball filters.
+enum class PredictorKind {
+  kKalman,  ///< Kalman filter with rolling friction and wall bounces
+  kGh,      ///< the paper's g-h filter, eqs. (5)-(6)
+};
+
 /// Constant model of a ball predictor. Defaults are for T = 35 ms and σ = 2 mm.
 struct PredictorConfig {
-  FieldGeometry field;      ///< walls for the bounce model
-  BallParams ball;          ///< radius, rolling deceleration, wall restitution
-  double period_s = 0.035;  ///< nominal camera period (the paper's T)
+  FieldGeometry field;  ///< walls for the bounce model
+  BallParams ball;      ///< radius, rolling deceleration, wall restitution
   // --- g-h filter (eqs. (5)-(6)) ---
   double g = 0.5;                    ///< position gain, steady state
   double h = BenedictBordnerH(0.5);  ///< velocity gain, steady state (= 1/6)
@@ -116,17 +122,22 @@ class BallPredictor {
   virtual double last_time() const = 0;
   /// Counters of ignored input.
   virtual PredictorStats stats() const = 0;
-  /// "gh" or "kalman".
-  virtual std::string name() const = 0;
+  /// Which filter this is.
+  virtual PredictorKind kind() const = 0;
 };
 
-/// "gh" (the paper's g-h filter) or "kalman"; other names throw std::invalid_argument.
-/// The config is validated (std::invalid_argument naming the field).
-std::unique_ptr<BallPredictor> MakeBallPredictor(const std::string& name,
-                                                 const PredictorConfig& config);
+/// The predictor of `kind`. The config is validated (std::invalid_argument naming the field).
+std::unique_ptr<BallPredictor> MakeBallPredictor(PredictorKind kind, const PredictorConfig& config);
 
 /// n ball positions ahead: PredictAt(t0 + k·dt_s).pos for k = 1..n (the controller's
 /// ball_forecast).
 std::vector<Vec2> Forecast(const BallPredictor& predictor, double t0_s, double dt_s, int n);
 
 }  // namespace sb::predict
+
+/// Names of the ball filters ("kalman", "gh").
+template <>
+struct sb::ChoiceTable<sb::predict::PredictorKind> {
+  static constexpr std::array<std::pair<predict::PredictorKind, const char*>, 2> kNames{
+      {{predict::PredictorKind::kKalman, "kalman"}, {predict::PredictorKind::kGh, "gh"}}};
+};

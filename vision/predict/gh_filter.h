@@ -47,7 +47,7 @@ class GhBallFilter final : public BallPredictor {
   bool initialized() const override { return initialized_; }
   double last_time() const override { return t_last_; }
   PredictorStats stats() const override { return stats_; }
-  std::string name() const override { return "gh"; }
+  PredictorKind kind() const override { return PredictorKind::kGh; }
 
   /// The gains the next accepted measurement would use.
   GhGains NextGains() const;

@@ -32,7 +32,7 @@ class KalmanBallFilter final : public BallPredictor {
   bool initialized() const override { return initialized_; }
   double last_time() const override { return t_last_; }
   PredictorStats stats() const override { return stats_; }
-  std::string name() const override { return "kalman"; }
+  PredictorKind kind() const override { return PredictorKind::kKalman; }
 
   /// State covariance at the last update.
   const Matrix4& covariance() const { return p_; }

@@ -22,19 +22,11 @@ bool GainsOk(double g, double h) {
 }  // namespace
 
 void RobotFilterConfig::Validate() const {
-  Require(std::isfinite(period_s) && period_s > 0.0, "period_s", "must be finite and > 0");
   Require(GainsOk(g_pos, h_pos), "g_pos/h_pos", "need 0 < g <= 1, h > 0, 2g + h < 4");
   Require(GainsOk(g_theta, h_theta), "g_theta/h_theta", "need 0 < g <= 1, h > 0, 2g + h < 4");
   Require(std::isfinite(jump_reset_m) && jump_reset_m > 0.0, "jump_reset_m",
           "must be finite and > 0");
 }
-
-RobotFilter::RobotFilter(double period_s)
-    : RobotFilter([period_s] {
-        RobotFilterConfig c;
-        c.period_s = period_s;
-        return c;
-      }()) {}
 
 RobotFilter::RobotFilter(const RobotFilterConfig& config) : config_(config) { config_.Validate(); }
 

@@ -13,7 +13,6 @@ namespace sb::predict {
 
 /// Constant model of a robot pose filter.
 struct RobotFilterConfig {
-  double period_s = 0.035;                 ///< nominal camera period
   double g_pos = 0.6;                      ///< position gain (robots manoeuvre more than the ball)
   double h_pos = BenedictBordnerH(0.6);    ///< velocity gain
   double g_theta = 0.6;                    ///< heading gain
@@ -27,10 +26,9 @@ struct RobotFilterConfig {
 /// Filters one robot's measured poses; NaN-safe (bad measurements are ignored and counted).
 class RobotFilter {
  public:
-  /// Default gains for the given camera period.
-  explicit RobotFilter(double period_s = 0.035);
-  /// Explicit gains (validated, std::invalid_argument).
-  explicit RobotFilter(const RobotFilterConfig& config);
+  /// Explicit gains (validated, std::invalid_argument); the filter works from the
+  /// measurements' own time stamps, so it needs no nominal period.
+  explicit RobotFilter(const RobotFilterConfig& config = RobotFilterConfig{});
 
   /// Fuses a pose stamped with capture time; nullopt = not seen (predict only).
   void Update(std::optional<Pose2> measurement, double time_s);

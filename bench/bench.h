@@ -1,0 +1,85 @@
+#pragma once
+// The goal-rate benchmark: many matches with seeds derived from one base seed,
+// sides swapped on alternate matches, worker threads, shards that keep swapped
+// pairs together, and JSONL files that survive an interrupted run (--resume).
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "io/record.h"
+#include "match/options.h"
+
+namespace sb::bench {
+
+using match::MatchOptions;
+
+/// A goal-rate benchmark run (or one shard of it).
+struct BenchOptions {
+  MatchOptions match;      ///< per-match options; yellow_controller = home, blue = away
+  int matches = 10;        ///< matches in the whole benchmark (all shards)
+  int jobs = 1;            ///< worker threads (each builds its own renderer)
+  std::uint64_t seed = 1;  ///< base seed
+  int shard_index = 0;     ///< this shard (0-based)
+  int shard_count = 1;     ///< number of shards
+  std::optional<std::uint64_t> config_hash;  ///< FNV-1a of the --config file, if any
+};
+
+/// The seed of match `index` of a benchmark with base seed `seed`.
+std::uint64_t MatchSeed(std::uint64_t seed, std::int64_t index);
+
+/// The options of match `index`: on odd matches home defends the right goal and
+/// away kicks off the first half (the second half goes to the other team), so a
+/// swapped pair (2k, 2k+1) cancels side and kickoff bias.
+MatchOptions OptionsForMatch(const MatchOptions& base, std::int64_t index);
+
+/// The match indices of a shard: whole swapped pairs, pair k = (2k, 2k+1) going to
+/// shard k % count, so every shard is side-balanced on its own.
+std::vector<std::int64_t> ShardIndices(int matches, int shard, int count);
+
+/// The "run" object every record of this benchmark carries (shards share it).
+io::json RunIdentity(const BenchOptions& b);
+
+/// Plays match `index` of the benchmark.
+io::Record RunBenchMatch(const BenchOptions& b, std::int64_t index);
+
+/// Called (serialised) with each record as its match ends, in completion order.
+using RecordSink = std::function<void(const io::Record&)>;
+
+/// Plays `indices` on b.jobs threads. Returns the records in index order.
+std::vector<io::Record> RunBench(const BenchOptions& b, const std::vector<std::int64_t>& indices,
+                                 const RecordSink& on_record = {});
+
+/// Plays the shard's matches (ShardIndices).
+std::vector<io::Record> RunBench(const BenchOptions& b, const RecordSink& on_record = {});
+
+/// Where a record came from, for messages ("file:line").
+struct SourcedRecord {
+  io::Record record;  ///< the record
+  std::string where;  ///< "file:line"
+};
+
+/// Checks that records belong together: each has the run of `expected` (or of the
+/// first record), and no index repeats. Throws io::ConfigError naming both places and
+/// the first difference. Returns the indices of 0 .. run.matches - 1 that are absent.
+std::vector<std::int64_t> CheckRecords(const std::vector<SourcedRecord>& records,
+                                       const io::json* expected = nullptr);
+
+/// What RunBenchToFile did.
+struct BenchFileRun {
+  std::vector<io::Record> records;  ///< every record of the shard in the file, index order
+  int reused = 0;                   ///< records that were already in the file (--resume)
+  int played = 0;                   ///< matches played now
+};
+
+/// Runs the shard, appending each record to `path` (flushed) as its match ends, so an
+/// interrupted run loses at most the matches in flight. Without `resume` the file must
+/// not exist (or be empty). With it, the file's records must belong to this run and
+/// shard; a partial last line (a killed writer) is cut off, and only the missing
+/// indices are played. Throws io::ConfigError naming the file.
+BenchFileRun RunBenchToFile(const BenchOptions& b, const std::string& path, bool resume,
+                            const RecordSink& on_record = {});
+
+}  // namespace sb::bench

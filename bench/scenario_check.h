@@ -1,0 +1,82 @@
+#pragma once
+// Scenario checks: an observer that watches a match for the expectations that
+// need per-frame ground truth, and the evaluation of a finished match.
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/field.h"
+#include "match/metrics.h"
+#include "match/observer.h"
+#include "match/result.h"
+#include "match/scenario.h"
+
+namespace sb::bench {
+
+using match::Expectations;
+using match::FrameInfo;
+using match::MatchResult;
+using match::Scenario;
+
+/// Watches a match for the checks that need per-frame ground truth.
+class ScenarioProbe : public match::MatchObserver {
+ public:
+  /// Probes the expectations `e` on the pitch `field` with robots `robot`.
+  ScenarioProbe(const Expectations& e, const FieldGeometry& field, const RobotParams& robot);
+  /// Per frame.
+  void OnFrame(const FrameInfo& info) override;
+  /// Restarts (free balls are counted).
+  void OnRestart(double time_s, bool kickoff) override;
+
+  /// First time each reach expectation held (same order), if ever.
+  const std::vector<std::optional<double>>& reach_times() const { return reach_times_; }
+  /// Time of the first free ball, if any.
+  std::optional<double> first_free_ball_s() const { return free_ball_s_; }
+  /// First touch time per team (yellow, blue).
+  const std::array<std::optional<double>, 2>& first_touch_s() const { return touch_s_; }
+  /// True when every robot stayed inside the pitch (sim::InsidePitch, goals included).
+  bool robots_inside() const { return inside_; }
+  /// A description of the first robot that left the pitch.
+  const std::string& outside_detail() const { return outside_detail_; }
+  /// First time two active robots came within 2 mm of each other, if ever.
+  std::optional<double> first_contact_s() const { return contact_s_; }
+  /// Deepest overlap of two robot bodies over the match (m; <= 0: never overlapped).
+  double max_overlap_m() const { return max_overlap_m_; }
+
+ private:
+  Expectations e_;
+  FieldGeometry field_;
+  RobotParams robot_;
+  match::TouchDetector touch_;
+  std::vector<std::optional<double>> reach_times_;
+  std::optional<double> free_ball_s_;
+  std::array<std::optional<double>, 2> touch_s_{};
+  bool inside_ = true;
+  std::string outside_detail_;
+  std::optional<double> contact_s_;
+  double max_overlap_m_ = -1e9;
+};
+
+/// One check's outcome.
+struct CheckOutcome {
+  std::string name;      ///< e.g. "goal_within_s"
+  bool passed = false;   ///< met
+  std::string measured;  ///< what was measured, human-readable
+};
+
+/// A scenario's outcome.
+struct ScenarioOutcome {
+  std::string name;                                                  ///< scenario name
+  match::ControllerKind controller = match::ControllerKind::kFuzzy;  ///< the test team's controller
+  std::vector<CheckOutcome> checks;                                  ///< every check
+  bool expectations_met = false;                                     ///< all checks passed
+  bool expected_failure = false;  ///< the controller is in expect_fail_with
+  bool passed = false;            ///< met (or, for an expected failure, not met)
+};
+
+/// Evaluates the checks on a finished match.
+ScenarioOutcome Evaluate(const Scenario& s, const MatchResult& r, const ScenarioProbe& probe);
+
+}  // namespace sb::bench

@@ -1,0 +1,54 @@
+#pragma once
+// Goal-rate summaries over many matches. A summary depends only on the set of
+// records (sorted by index), so a sharded or resumed run gives exactly the
+// summary of one uninterrupted run.
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "bench/stats.h"
+#include "match/result.h"
+
+namespace sb::bench {
+
+using match::ControllerKind;
+using match::MatchResult;
+
+/// One controller's figures over a series (the bench's home or away side).
+struct SideSummary {
+  ControllerKind controller = ControllerKind::kFuzzy;  ///< motion controller
+  MeanCi goals_per_match;      ///< mean goals per match with 95 % t-interval
+  int goals = 0;               ///< total goals
+  int shots = 0;               ///< total shots
+  int shots_on_target = 0;     ///< total shots on target
+  double shot_accuracy = 0.0;  ///< shots_on_target / shots (0 without shots)
+  double conversion = 0.0;     ///< goals / shots (0 without shots)
+  double possession = 0.0;     ///< mean possession share
+  int halves_kicked_off = 0;   ///< halves this side kicked off (balanced over swapped pairs)
+};
+
+/// The benchmark summary.
+struct BenchSummary {
+  int matches = 0;                    ///< records summarised
+  SideSummary home;                   ///< the bench's --home controller
+  SideSummary away;                   ///< the bench's --away controller
+  MeanCi difference;                  ///< paired home - away goals per match
+  WinDrawLoss home_wdl;               ///< home's wins, draws, losses
+  std::vector<std::int64_t> missing;  ///< indices of the run absent (set by the caller)
+};
+
+/// Summary of the records (any order; duplicates of an index are an error).
+BenchSummary Summarize(std::vector<MatchResult> records);
+
+/// JSON form of a summary (deterministic).
+nlohmann::ordered_json ToJson(const BenchSummary& s);
+
+/// A human table of the summary.
+std::string HumanSummary(const BenchSummary& s);
+
+/// Parses "i/N" (0 <= i < N); throws std::invalid_argument otherwise.
+std::pair<int, int> ParseShard(const std::string& s);
+
+}  // namespace sb::bench

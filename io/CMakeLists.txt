@@ -1,0 +1,18 @@
+# sb::io: YAML <-> config structs for every module (camera, colours,
+# calibration, points, match options, scenarios) and the JSON match records,
+# with file:line errors; atomic output files. The modules themselves read no files.
+add_library(sb_io
+  camera_io.cc
+  files.cc
+  record.cc
+  scenario_io.cc
+  vision_io.cc
+  yaml_util.cc
+)
+add_library(sb::io ALIAS sb_io)
+target_link_libraries(sb_io PUBLIC sb::match sb::vision yaml-cpp nlohmann_json::nlohmann_json
+  OpenCV::core OpenCV::imgcodecs)
+target_compile_definitions(sb_io PRIVATE SB_VERSION="${PROJECT_VERSION}")
+if(SB_WITH_OSMESA)
+  target_link_libraries(sb_io PUBLIC sb::camera)
+endif()

@@ -1,0 +1,300 @@
+#include "io/record.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "io/files.h"
+
+#ifndef SB_VERSION
+#define SB_VERSION "unknown"
+#endif
+
+namespace sb::io {
+namespace {
+
+using match::ControllerKind;
+using match::MatchResult;
+using match::TeamResult;
+
+// Rounds to 1e-6 so the text is stable and short; the values themselves are deterministic.
+double R(double v) { return std::isfinite(v) ? std::round(v * 1e6) / 1e6 : 0.0; }
+
+template <typename T>
+json OrNull(const std::optional<T>& v) {
+  return v ? json(R(*v)) : json(nullptr);
+}
+
+json TeamJson(const TeamResult& t) {
+  json j = {{"controller", ChoiceName(t.controller)},
+            {"color", TeamName(t.color)},
+            {"attack_sign", t.attack_sign},
+            {"goals", t.goals},
+            {"shots", t.shots},
+            {"shots_on_target", t.shots_on_target},
+            {"possession", R(t.possession)}};
+  j["time_to_first_shot_s"] = OrNull(t.time_to_first_shot_s);
+  return j;
+}
+
+template <typename E>
+E Choice(const json& j, const char* key) {
+  return ParseChoice<E>(j.at(key).get<std::string>(), key);
+}
+
+TeamResult TeamFrom(const json& j) {
+  TeamResult t;
+  t.controller = Choice<ControllerKind>(j, "controller");
+  t.color = Choice<TeamColor>(j, "color");
+  t.attack_sign = j.at("attack_sign").get<int>();
+  t.goals = j.at("goals").get<int>();
+  t.shots = j.at("shots").get<int>();
+  t.shots_on_target = j.at("shots_on_target").get<int>();
+  t.possession = j.at("possession").get<double>();
+  const json& f = j.at("time_to_first_shot_s");
+  if (!f.is_null()) t.time_to_first_shot_s = f.get<double>();
+  return t;
+}
+
+match::ErrorStats StatsFrom(const json& j, const std::string& n_key, const std::string& prefix,
+                            const std::string& unit) {
+  return {j.at(n_key).get<int>(), j.at(prefix + "_rmse_" + unit).get<double>(),
+          j.at(prefix + "_p95_" + unit).get<double>(), j.at(prefix + "_max_" + unit).get<double>()};
+}
+
+std::string Hex(std::uint64_t v) {
+  std::ostringstream o;
+  o << "0x" << std::hex << v;
+  return o.str();
+}
+
+}  // namespace
+
+const char* ProgramVersion() { return SB_VERSION; }
+
+json RunJson(const match::MatchOptions& o, std::uint64_t base_seed, std::int64_t matches,
+             std::optional<std::uint64_t> config_hash) {
+  auto keeper = [](const std::optional<ControllerKind>& k) {
+    return k ? json(ChoiceName(*k)) : json(nullptr);
+  };
+  // Exact values (no rounding): two runs that differ by an ulp are different runs.
+  const auto Exact = [](const std::optional<double>& v) { return v ? json(*v) : json(nullptr); };
+  const match::CameraOverrides& c = o.camera;
+  return {
+      {"version", ProgramVersion()},
+      {"base_seed", base_seed},
+      {"matches", matches},
+      {"duration_s", o.duration_s},
+      {"mode", ChoiceName(o.mode)},
+      {"home", ChoiceName(o.yellow_controller)},
+      {"away", ChoiceName(o.blue_controller)},
+      {"keepers",
+       {{"home", keeper(o.yellow_keeper_controller)}, {"away", keeper(o.blue_keeper_controller)}}},
+      {"period_ms", o.period_ms},
+      {"latency_ms", o.latency_ms},
+      {"predictor", ChoiceName(o.predictor)},
+      {"calibration", ChoiceName(o.calib_model)},
+      {"forecast_steps", o.forecast_steps},
+      {"referee",
+       {{"enabled", o.referee},
+        {"two_halves", o.two_halves},
+        {"switch_sides_at_half", o.switch_sides_at_half},
+        {"stuck_s", Exact(o.stuck_s)}}},
+      {"camera",
+       {{"noise_sigma", Exact(c.noise_sigma)},
+        {"vignetting", Exact(c.vignetting)},
+        {"flicker", Exact(c.flicker)},
+        {"exposure_s", Exact(c.exposure_s)},
+        {"drop_rate", Exact(c.drop_rate)},
+        {"tilt_deg", Exact(c.tilt_deg)},
+        {"k1", Exact(c.k1)}}},
+      {"truth_noise",
+       {{"pos_sigma_m", o.truth_noise.pos_sigma_m},
+        {"heading_sigma_rad", o.truth_noise.heading_sigma_rad},
+        {"drop_rate", o.truth_noise.drop_rate}}},
+      {"config_hash", config_hash ? json(Hex(*config_hash)) : json(nullptr)}};
+}
+
+json ToJson(const Record& rec, bool timing) {
+  const MatchResult& r = rec.result;
+  json j;
+  j["run"] = rec.run;
+  if (r.index >= 0) j["index"] = r.index;
+  j["seed"] = r.seed;
+  j["swapped"] = r.swapped;
+  json kick = json::array();
+  for (TeamColor t : r.half_kickoffs) kick.push_back(TeamName(t));
+  j["half_kickoffs"] = kick;
+  j["home"] = TeamJson(r.home);
+  j["away"] = TeamJson(r.away);
+  j["frames"] = r.frames;
+  j["kickoffs"] = r.kickoffs;
+  j["free_balls"] = r.free_balls;
+  j["vision"] = {{"ball_rmse_mm", R(r.vision.ball_mm.rmse)},
+                 {"ball_p95_mm", R(r.vision.ball_mm.p95)},
+                 {"ball_max_mm", R(r.vision.ball_mm.max)},
+                 {"ball_n", r.vision.ball_mm.n},
+                 {"robot_rmse_mm", R(r.vision.robot_mm.rmse)},
+                 {"robot_p95_mm", R(r.vision.robot_mm.p95)},
+                 {"robot_max_mm", R(r.vision.robot_mm.max)},
+                 {"robot_n", r.vision.robot_mm.n},
+                 {"heading_rmse_deg", R(r.vision.heading_deg.rmse)},
+                 {"heading_p95_deg", R(r.vision.heading_deg.p95)},
+                 {"heading_max_deg", R(r.vision.heading_deg.max)},
+                 {"ball_found_rate", R(r.vision.ball_found_rate)},
+                 {"window_hit_rate", R(r.vision.window_hit_rate)},
+                 {"frames_dropped", r.vision.frames_dropped}};
+  j["predictor"] = {{"ball_rmse_mm", R(r.predictor_mm.rmse)},
+                    {"ball_p95_mm", R(r.predictor_mm.p95)},
+                    {"ball_max_mm", R(r.predictor_mm.max)},
+                    {"n", r.predictor_mm.n}};
+  json goals = json::array();
+  for (const auto& g : r.goals) {
+    goals.push_back({{"time_s", R(g.time_s)},
+                     {"team", TeamName(g.scorer)},
+                     {"x", R(g.ball.x)},
+                     {"y", R(g.ball.y)}});
+  }
+  j["goals"] = goals;
+  j["final_hash"] = r.final_hash;
+  if (timing) {
+    j["timing"] = {{"wall_s", R(r.timing.wall_s)},
+                   {"realtime_factor", R(r.timing.realtime_factor)},
+                   {"vision_ms_mean", R(r.timing.vision_ms_mean)}};
+  }
+  return j;
+}
+
+Record RecordFromJson(const json& j) {
+  try {
+    Record rec;
+    rec.run = j.at("run");
+    MatchResult& r = rec.result;
+    r.index = j.value("index", static_cast<std::int64_t>(-1));
+    r.seed = j.at("seed").get<std::uint64_t>();
+    r.duration_s = rec.run.at("duration_s").get<double>();
+    r.mode = Choice<match::Mode>(rec.run, "mode");
+    r.swapped = j.at("swapped").get<bool>();
+    for (const auto& k : j.at("half_kickoffs")) {
+      r.half_kickoffs.push_back(ParseChoice<TeamColor>(k.get<std::string>(), "half_kickoffs"));
+    }
+    r.home = TeamFrom(j.at("home"));
+    r.away = TeamFrom(j.at("away"));
+    r.frames = j.at("frames").get<int>();
+    r.kickoffs = j.at("kickoffs").get<int>();
+    r.free_balls = j.at("free_balls").get<int>();
+    const json& v = j.at("vision");
+    r.vision.ball_mm = StatsFrom(v, "ball_n", "ball", "mm");
+    r.vision.robot_mm = StatsFrom(v, "robot_n", "robot", "mm");
+    r.vision.heading_deg = StatsFrom(v, "robot_n", "heading", "deg");
+    r.vision.ball_found_rate = v.at("ball_found_rate").get<double>();
+    r.vision.window_hit_rate = v.at("window_hit_rate").get<double>();
+    r.vision.frames_dropped = v.at("frames_dropped").get<int>();
+    r.predictor_mm = StatsFrom(j.at("predictor"), "n", "ball", "mm");
+    for (const auto& g : j.at("goals")) {
+      match::GoalEvent e;
+      e.time_s = g.at("time_s").get<double>();
+      e.scorer = ParseChoice<TeamColor>(g.at("team").get<std::string>(), "goals.team");
+      e.ball = {g.at("x").get<double>(), g.at("y").get<double>()};
+      r.goals.push_back(e);
+    }
+    r.final_hash = j.at("final_hash").get<std::uint64_t>();
+    if (j.contains("timing")) {
+      const json& t = j.at("timing");
+      r.timing = {t.at("wall_s").get<double>(), t.at("realtime_factor").get<double>(),
+                  t.at("vision_ms_mean").get<double>()};
+    }
+    return rec;
+  } catch (const json::exception& e) {
+    throw std::invalid_argument(std::string("bad match record: ") + e.what());
+  }
+}
+
+std::string JsonlLine(const Record& r) { return ToJson(r).dump() + "\n"; }
+
+JsonlFile ReadJsonl(const std::string& path, bool allow_partial_tail) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(path + ": cannot open file");
+  std::stringstream buf;
+  buf << in.rdbuf();
+  const std::string text = buf.str();
+  JsonlFile out;
+  std::size_t pos = 0;
+  int n = 0;
+  while (pos < text.size()) {
+    ++n;
+    const std::size_t nl = text.find('\n', pos);
+    const bool complete = nl != std::string::npos;
+    const std::string line = text.substr(pos, complete ? nl - pos : std::string::npos);
+    const std::size_t next = complete ? nl + 1 : text.size();
+    if (line.find_first_not_of(" \t\r") == std::string::npos) {
+      pos = next;
+      if (complete) out.good_bytes = next;
+      continue;
+    }
+    try {
+      out.records.push_back(RecordFromJson(json::parse(line)));
+      out.lines.push_back(n);
+    } catch (const std::exception& e) {
+      if (!complete && allow_partial_tail) {
+        out.partial_tail = true;
+        break;
+      }
+      throw ConfigError(path + ":" + std::to_string(n) + ": " + e.what());
+    }
+    out.good_bytes = next;
+    pos = next;
+  }
+  return out;
+}
+
+std::optional<std::string> FirstDifference(const json& a, const json& b,
+                                           const std::string& prefix) {
+  if (a.is_object() && b.is_object()) {
+    for (auto it = a.begin(); it != a.end(); ++it) {
+      const std::string key = prefix.empty() ? it.key() : prefix + "." + it.key();
+      if (!b.contains(it.key())) return key + ": " + it.value().dump() + " vs (absent)";
+      if (auto d = FirstDifference(it.value(), b.at(it.key()), key)) return d;
+    }
+    for (auto it = b.begin(); it != b.end(); ++it) {
+      if (!a.contains(it.key())) {
+        const std::string key = prefix.empty() ? it.key() : prefix + "." + it.key();
+        return key + ": (absent) vs " + it.value().dump();
+      }
+    }
+    return std::nullopt;
+  }
+  if (a == b) return std::nullopt;
+  return (prefix.empty() ? std::string("value") : prefix) + ": " + a.dump() + " vs " + b.dump();
+}
+
+std::string HumanSummary(const MatchResult& r) {
+  std::ostringstream o;
+  o.setf(std::ios::fixed);
+  o.precision(1);
+  o << "match seed " << r.seed << ", " << r.duration_s << " s, " << ChoiceName(r.mode) << " mode\n";
+  auto team = [&](const char* label, const TeamResult& t) {
+    o << "  " << label << " (" << TeamName(t.color) << ", " << ChoiceName(t.controller)
+      << "): " << t.goals << " goals, " << t.shots << " shots (" << t.shots_on_target
+      << " on target), possession " << 100.0 * t.possession << " %";
+    if (t.time_to_first_shot_s) o << ", first shot at " << *t.time_to_first_shot_s << " s";
+    o << "\n";
+  };
+  team("home", r.home);
+  team("away", r.away);
+  o.precision(2);
+  o << "  frames " << r.frames << ", kickoffs " << r.kickoffs << ", free balls " << r.free_balls
+    << ", wall " << r.timing.wall_s << " s (" << r.timing.realtime_factor << "x real time)\n";
+  if (r.mode == match::Mode::kVision) {
+    o << "  vision: ball rmse " << r.vision.ball_mm.rmse << " mm (p95 " << r.vision.ball_mm.p95
+      << "), robots rmse " << r.vision.robot_mm.rmse << " mm, heading rmse "
+      << r.vision.heading_deg.rmse << " deg, ball found " << 100.0 * r.vision.ball_found_rate
+      << " %, window hits " << 100.0 * r.vision.window_hit_rate << " %\n";
+  }
+  o << "  predictor: ball rmse " << r.predictor_mm.rmse << " mm (p95 " << r.predictor_mm.p95
+    << ")\n";
+  return o.str();
+}
+
+}  // namespace sb::io

@@ -1,0 +1,342 @@
+#include "io/scenario_io.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "common/angle.h"
+#include "common/hash.h"
+
+namespace sb::io {
+namespace {
+
+using match::ControllerKind;
+using match::Expectations;
+using match::InitialState;
+using match::Mode;
+using match::PoseWithin;
+using match::RobotSetup;
+using match::TeamWithin;
+
+std::vector<double> ReadNumbers(StrictMap& m, const std::string& key, std::size_t min_n,
+                                std::size_t max_n) {
+  const YAML::Node v = m.Raw(key);
+  if (!v.IsSequence() || v.size() < min_n || v.size() > max_n) {
+    m.Fail(v, key,
+           "expected a list of " + std::to_string(min_n) +
+               (min_n == max_n ? "" : ".." + std::to_string(max_n)) + " numbers");
+  }
+  std::vector<double> out;
+  for (const auto& e : v) {
+    double d = 0.0;
+    try {
+      d = e.as<double>();
+    } catch (const YAML::Exception&) {
+      m.Fail(e, key, "expected a number");
+    }
+    if (!std::isfinite(d)) m.Fail(e, key, "must be finite");
+    out.push_back(d);
+  }
+  return out;
+}
+
+template <typename T>
+void GetChecked(StrictMap& m, const std::string& key, T* out, T lo, T hi) {
+  if (!m.Has(key)) return;
+  T v = *out;
+  m.Get(key, &v);
+  if (!(v >= lo && v <= hi)) {
+    std::ostringstream s;
+    s << "must be in [" << lo << ", " << hi << "]";
+    m.Fail(m.Raw(key), key, s.str());
+  }
+  *out = v;
+}
+
+void GetOptional(StrictMap& m, const std::string& key, std::optional<double>* out, double lo,
+                 double hi) {
+  if (!m.Has(key)) return;
+  double v = 0.0;
+  GetChecked(m, key, &v, lo, hi);
+  *out = v;
+}
+
+// {team: yellow, s: 5} or a plain number (the test team).
+TeamWithin ReadTeamWithin(StrictMap& m, const std::string& key, TeamColor dflt) {
+  const YAML::Node v = m.Raw(key);
+  TeamWithin t{dflt, 0.0};
+  if (v.IsScalar()) {
+    try {
+      t.s = v.as<double>();
+    } catch (const YAML::Exception&) {
+      m.Fail(v, key, "expected seconds or {team, s}");
+    }
+  } else {
+    StrictMap c = m.Child(key);
+    c.GetChoice("team", &t.team);
+    c.Require("s", &t.s);
+    c.Finish();
+  }
+  if (!(t.s > 0.0) || !std::isfinite(t.s)) m.Fail(v, key, "time must be > 0");
+  return t;
+}
+
+Pose2 PoseFromDegrees(const std::vector<double>& v) {
+  return {v[0], v[1], v.size() > 2 ? WrapAngle(DegToRad(v[2])) : 0.0};
+}
+
+void ReadExpectations(StrictMap& e, TeamColor test_team, Expectations* x) {
+  if (e.Has("goal_within_s")) x->goal_within = ReadTeamWithin(e, "goal_within_s", test_team);
+  if (e.Has("shot_within_s")) x->shot_within = ReadTeamWithin(e, "shot_within_s", test_team);
+  if (e.Has("touch_within_s")) x->touch_within = ReadTeamWithin(e, "touch_within_s", test_team);
+  e.Get("no_goal", &x->no_goal);
+  if (e.Has("no_goal_against")) {
+    TeamColor t = TeamColor::kYellow;
+    e.GetChoice("no_goal_against", &t);
+    x->no_goal_against = t;
+  }
+  GetOptional(e, "ball_error_mm_p95_below", &x->ball_error_mm_p95_below, 0.0, 1e4);
+  GetOptional(e, "predictor_error_mm_p95_below", &x->predictor_error_mm_p95_below, 0.0, 1e5);
+  GetOptional(e, "ball_found_rate_above", &x->ball_found_rate_above, 0.0, 1.0);
+  GetOptional(e, "free_ball_within_s", &x->free_ball_within_s, 0.0, 1e5);
+  GetOptional(e, "robot_contact_within_s", &x->robot_contact_within_s, 1e-3, 1e5);
+  GetOptional(e, "robot_overlap_mm_below", &x->robot_overlap_mm_below, 0.0, 100.0);
+  e.Get("robots_stay_inside", &x->robots_stay_inside);
+  const bool has_reach = e.Has("robot_reaches_pose_within_s");
+  const YAML::Node reach = e.Raw("robot_reaches_pose_within_s");
+  if (has_reach) {
+    if (!reach.IsSequence() && !reach.IsMap()) {
+      e.Fail(reach, "robot_reaches_pose_within_s", "expected a mapping or a list");
+    }
+    std::vector<YAML::Node> items;
+    if (reach.IsSequence()) {
+      for (const auto& it : reach) items.push_back(it);
+    } else {
+      items.push_back(reach);
+    }
+    for (const YAML::Node& item : items) {
+      StrictMap r(item, e.file(), "expect.robot_reaches_pose_within_s");
+      PoseWithin p;
+      std::string name;
+      r.Require("robot", &name);
+      try {
+        p.robot = ParseRobotName(name);
+      } catch (const std::invalid_argument& ex) {
+        r.Fail(r.Raw("robot"), "robot", ex.what());
+      }
+      if (!r.Has("pose")) r.Fail(item, "pose", "is missing");
+      const auto v = ReadNumbers(r, "pose", 2, 3);
+      p.pose = PoseFromDegrees(v);
+      p.check_heading = v.size() == 3;
+      GetChecked(r, "tol_m", &p.tol_m, 1e-4, 1.0);
+      double tol_deg = RadToDeg(p.tol_rad);
+      GetChecked(r, "tol_deg", &tol_deg, 0.01, 180.0);
+      p.tol_rad = DegToRad(tol_deg);
+      r.Require("s", &p.s);
+      if (!(p.s > 0.0)) r.Fail(r.Raw("s"), "s", "must be > 0");
+      r.Finish();
+      x->reach.push_back(p);
+    }
+  }
+  e.Finish();
+}
+
+Scenario ParseNode(const YAML::Node& root, const std::string& file, bool allow_expect) {
+  StrictMap m(root, file);
+  Scenario s;
+  s.file = file;
+  s.name = std::filesystem::path(file).stem().string();
+  // Scenarios test behaviour: truth mode unless vision is the point. Match
+  // configs keep the match defaults.
+  if (allow_expect) s.options.mode = Mode::kTruth;
+  m.Get("name", &s.name);
+  m.Get("description", &s.description);
+  m.Get("seed", &s.seed);
+  m.GetChoice("test_team", &s.test_team);
+  ReadMatchOptions(m, &s.options);
+  if (allow_expect) {
+    StrictMap e = m.Child("expect");
+    ReadExpectations(e, s.test_team, &s.expect);
+    const bool has_fail = m.Has("expect_fail_with");
+    const YAML::Node f = m.Raw("expect_fail_with");
+    if (has_fail) {
+      if (!f.IsSequence()) m.Fail(f, "expect_fail_with", "expected a list of controllers");
+      for (const auto& c : f) {
+        const std::string n = c.IsScalar() ? c.as<std::string>() : "";
+        const auto kind = TryParseChoice<ControllerKind>(n);
+        if (!kind) {
+          m.Fail(c, "expect_fail_with", "'" + n + "' is not " + ChoiceList<ControllerKind>());
+        }
+        s.expect_fail_with.push_back(*kind);
+      }
+    }
+  }
+  m.Finish();
+  try {
+    match::Validate(s.options);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(file + ": " + e.what());
+  }
+  return s;
+}
+
+}  // namespace
+
+RobotId ParseRobotName(const std::string& s) {
+  for (int team = 0; team < 2; ++team) {
+    const std::string prefix = team == 0 ? "yellow" : "blue";
+    if (s.size() == prefix.size() + 1 && s.compare(0, prefix.size(), prefix) == 0) {
+      const int id = s.back() - '0';
+      if (id >= 0 && id < kRobotsPerTeam) return {static_cast<TeamColor>(team), id};
+    }
+  }
+  throw std::invalid_argument("'" + s + "' is not a robot name (yellow0..yellow2, blue0..blue2)");
+}
+
+std::string RobotName(RobotId r) { return std::string(TeamName(r.team)) + std::to_string(r.id); }
+
+void ReadMatchOptions(StrictMap& m, MatchOptions* o) {
+  m.GetChoice("mode", &o->mode);
+  GetChecked(m, "duration_s", &o->duration_s, 1e-3, 86400.0);
+  GetChecked(m, "period_ms", &o->period_ms, 1, 1000);
+  GetChecked(m, "latency_ms", &o->latency_ms, 0, 2000);
+  GetChecked(m, "forecast_steps", &o->forecast_steps, 0, 1000);
+  m.Get("yellow_defends_left", &o->yellow_defends_left);
+  m.GetChoice("predictor", &o->predictor);
+  m.GetChoice("calibration", &o->calib_model);
+  {
+    StrictMap c = m.Child("controllers");
+    c.GetChoice("yellow", &o->yellow_controller);
+    c.GetChoice("blue", &o->blue_controller);
+    c.Finish();
+  }
+  {
+    StrictMap k = m.Child("keeper_controllers");
+    for (const char* team : {"yellow", "blue"}) {
+      if (!k.Has(team)) continue;
+      ControllerKind kind = ControllerKind::kFuzzy;
+      k.GetChoice(team, &kind);
+      (team[0] == 'y' ? o->yellow_keeper_controller : o->blue_keeper_controller) = kind;
+    }
+    k.Finish();
+  }
+  {
+    StrictMap r = m.Child("referee");
+    r.Get("enabled", &o->referee);
+    r.Get("two_halves", &o->two_halves);
+    r.Get("switch_sides_at_half", &o->switch_sides_at_half);
+    GetOptional(r, "stuck_s", &o->stuck_s, 0.05, 1e4);
+    r.Finish();
+  }
+  {
+    StrictMap c = m.Child("camera");
+    GetOptional(c, "noise_sigma", &o->camera.noise_sigma, 0.0, 255.0);
+    GetOptional(c, "vignetting", &o->camera.vignetting, 0.0, 1.0);
+    GetOptional(c, "flicker", &o->camera.flicker, 0.0, 1.0);
+    GetOptional(c, "exposure_s", &o->camera.exposure_s, 0.0, 0.035);
+    GetOptional(c, "drop_rate", &o->camera.drop_rate, 0.0, 0.95);
+    GetOptional(c, "tilt_deg", &o->camera.tilt_deg, -45.0, 45.0);
+    GetOptional(c, "k1", &o->camera.k1, -1.0, 1.0);
+    c.Finish();
+  }
+  {
+    StrictMap n = m.Child("truth_noise");
+    // Converted only when given: a round trip through mm and degrees would move the
+    // defaults by an ulp and change every noisy match.
+    double mm = 0.0, deg = 0.0;
+    if (n.Has("pos_sigma_mm")) {
+      GetChecked(n, "pos_sigma_mm", &mm, 0.0, 1000.0);
+      o->truth_noise.pos_sigma_m = mm * 1e-3;
+    }
+    if (n.Has("heading_sigma_deg")) {
+      GetChecked(n, "heading_sigma_deg", &deg, 0.0, 180.0);
+      o->truth_noise.heading_sigma_rad = DegToRad(deg);
+    }
+    GetChecked(n, "drop_rate", &o->truth_noise.drop_rate, 0.0, 0.95);
+    n.Finish();
+  }
+  // Start placement: kickoff by default; listing robots or a ball places them
+  // exactly and leaves the unlisted robots off the pitch (unless start: kickoff).
+  InitialState& init = o->initial;
+  const bool placed = m.Has("robots") || m.Has("ball");
+  std::string start = placed ? "placed" : "kickoff";
+  m.Get("start", &start);
+  if (start != "kickoff" && start != "placed") {
+    m.Fail(m.Raw("start"), "start", "'" + start + "' is not kickoff | placed");
+  }
+  init.explicit_robots = start == "placed";
+  m.GetChoice("kicking_team", &init.kicking_team);
+  if (m.Has("ball")) {
+    StrictMap b = m.Child("ball");
+    BallState ball;
+    if (!b.Has("pos")) b.Fail(m.Raw("ball"), "pos", "is missing");
+    const auto p = ReadNumbers(b, "pos", 2, 2);
+    ball.pos = {p[0], p[1]};
+    if (b.Has("vel")) {
+      const auto v = ReadNumbers(b, "vel", 2, 2);
+      ball.vel = {v[0], v[1]};
+    }
+    b.Finish();
+    init.ball = ball;
+  }
+  const bool has_robots = m.Has("robots");
+  const YAML::Node robots = m.Raw("robots");
+  if (has_robots) {
+    if (!robots.IsSequence()) m.Fail(robots, "robots", "expected a list of robots");
+    for (const auto& node : robots) {
+      StrictMap r(node, m.file(), "robots");
+      RobotSetup rs;
+      std::string name;
+      r.Require("robot", &name);
+      try {
+        rs.id = ParseRobotName(name);
+      } catch (const std::invalid_argument& ex) {
+        r.Fail(r.Raw("robot"), "robot", ex.what());
+      }
+      for (const auto& prev : init.robots) {
+        if (prev.id == rs.id) r.Fail(r.Raw("robot"), "robot", name + " is listed twice");
+      }
+      r.Get("active", &rs.active);
+      if (!r.Has("pose")) r.Fail(node, "pose", "is missing");
+      rs.pose = PoseFromDegrees(ReadNumbers(r, "pose", 3, 3));
+      if (r.Has("vel")) {
+        const auto v = ReadNumbers(r, "vel", 2, 3);
+        rs.twist = {v[0], v[1], v.size() > 2 ? DegToRad(v[2]) : 0.0};
+      }
+      if (r.Has("goto")) rs.goto_target = PoseFromDegrees(ReadNumbers(r, "goto", 3, 3));
+      if (r.Has("controller")) {
+        ControllerKind kind = ControllerKind::kFuzzy;
+        r.GetChoice("controller", &kind);
+        rs.controller = kind;
+      }
+      r.Finish();
+      init.robots.push_back(rs);
+    }
+  }
+}
+
+Scenario LoadScenario(const std::string& path) {
+  return ParseNode(LoadYamlFile(path), path, /*allow_expect=*/true);
+}
+
+Scenario ParseScenario(const std::string& text, const std::string& name) {
+  return ParseNode(LoadYamlString(text, name), name, /*allow_expect=*/true);
+}
+
+MatchConfigFile LoadMatchConfigFile(const std::string& path) {
+  const YAML::Node root = LoadYamlFile(path);
+  const Scenario s = ParseNode(root, path, /*allow_expect=*/false);
+  MatchConfigFile out;
+  out.options = s.options;
+  if (root.IsMap() && root["seed"]) out.seed = s.seed;
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream bytes;
+  bytes << in.rdbuf();
+  Fnv1a h;
+  h.Add(bytes.str());
+  out.content_hash = h.value();
+  return out;
+}
+
+}  // namespace sb::io

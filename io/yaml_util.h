@@ -1,0 +1,90 @@
+#pragma once
+// Strict YAML reading shared by every config loader: unknown keys and bad
+// values are errors naming the file, line and key.
+
+#include <yaml-cpp/yaml.h>
+
+#include <set>
+#include <stdexcept>
+#include <string>
+
+#include "common/choice.h"
+#include "io/files.h"
+
+namespace sb::io {
+
+/// Parses a YAML file; throws ConfigError naming the file (and line on syntax errors).
+YAML::Node LoadYamlFile(const std::string& path);
+
+/// Parses YAML text; `name` stands for the file in messages.
+YAML::Node LoadYamlString(const std::string& text, const std::string& name);
+
+/// A YAML mapping read key by key; Finish() rejects keys nobody asked for.
+class StrictMap {
+ public:
+  /// `file` names the source in messages; `path` is the dotted key prefix ("camera.noise").
+  StrictMap(YAML::Node node, std::string file, std::string path = "");
+
+  /// True when the key is present.
+  bool Has(const std::string& key) const;
+
+  /// Reads an optional key into *out (left unchanged when absent).
+  template <typename T>
+  void Get(const std::string& key, T* out) {
+    used_.insert(key);
+    const YAML::Node v = node_[key];
+    if (!v) return;
+    try {
+      *out = v.as<T>();
+    } catch (const YAML::Exception&) {
+      Fail(v, key, "has the wrong type");
+    }
+  }
+
+  /// Reads an optional named choice (an enum with a ChoiceTable) into *out.
+  template <typename E>
+  void GetChoice(const std::string& key, E* out) {
+    if (!Has(key)) {
+      used_.insert(key);
+      return;
+    }
+    std::string text;
+    Get(key, &text);
+    const std::optional<E> v = TryParseChoice<E>(text);
+    if (!v) Fail(node_[key], key, "'" + text + "' is not " + ChoiceList<E>());
+    *out = *v;
+  }
+
+  /// Reads a key that must be present.
+  template <typename T>
+  void Require(const std::string& key, T* out) {
+    if (!Has(key)) Fail(node_, key, "is missing");
+    Get(key, out);
+  }
+
+  /// The nested mapping under `key` (an empty map when absent).
+  StrictMap Child(const std::string& key);
+
+  /// The raw node under `key` (marks it used).
+  YAML::Node Raw(const std::string& key);
+
+  /// Throws ConfigError for the first key that was not read.
+  void Finish() const;
+
+  /// Throws ConfigError "file:line: path.key: message" at node `at`.
+  [[noreturn]] void Fail(const YAML::Node& at, const std::string& key,
+                         const std::string& message) const;
+
+  /// The file this map came from.
+  const std::string& file() const { return file_; }
+
+ private:
+  std::string Qualified(const std::string& key) const;
+
+  YAML::Node node_;
+  std::string file_;
+  std::string path_;
+  std::set<std::string> used_;
+};
+
+}  // namespace sb::io

@@ -1,0 +1,162 @@
+#include "bench/bench.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "bench/summary.h"
+#include "io/files.h"
+
+namespace sb::bench {
+namespace {
+
+using match::ControllerKind;
+
+BenchOptions Short(int matches, double duration_s = 2.0) {
+  BenchOptions b;
+  b.match.mode = match::Mode::kTruth;
+  b.match.duration_s = duration_s;
+  b.matches = matches;
+  b.seed = 11;
+  return b;
+}
+
+std::string Temp(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / name).string();
+}
+
+std::vector<match::MatchResult> Results(const std::vector<io::Record>& records) {
+  std::vector<match::MatchResult> out;
+  for (const auto& r : records) out.push_back(r.result);
+  return out;
+}
+
+TEST(BenchTest, ShardsKeepSwappedPairsTogetherAndCoverEveryMatchOnce) {
+  for (int count : {1, 2, 3, 4}) {
+    std::set<std::int64_t> all;
+    for (int s = 0; s < count; ++s) {
+      const auto idx = ShardIndices(11, s, count);
+      for (std::int64_t i : idx) {
+        EXPECT_TRUE(all.insert(i).second) << i;
+        // The partner of every match is in the same shard (when the run has it).
+        const std::int64_t partner = i ^ 1;
+        if (partner < 11) {
+          EXPECT_NE(std::find(idx.begin(), idx.end(), partner), idx.end()) << i;
+        }
+      }
+    }
+    EXPECT_EQ(all.size(), 11u) << count;
+  }
+  EXPECT_EQ(ShardIndices(8, 1, 2), (std::vector<std::int64_t>{2, 3, 6, 7}));
+}
+
+// Over each swapped pair every controller kicks off two of the four halves
+// (before the fix the second half always went to blue: 3 of 4 for one side).
+TEST(BenchTest, EveryPairOfMatchesIsKickoffBalanced) {
+  const auto records = RunBench(Short(4));
+  ASSERT_EQ(records.size(), 4u);
+  for (int pair = 0; pair < 2; ++pair) {
+    std::map<ControllerKind, int> halves;
+    for (int k = 0; k < 2; ++k) {
+      const match::MatchResult& r = records[2 * pair + k].result;
+      ASSERT_EQ(r.half_kickoffs.size(), 2u);
+      EXPECT_NE(r.half_kickoffs[0], r.half_kickoffs[1]) << "index " << r.index;
+      for (TeamColor t : r.half_kickoffs) {
+        ++halves[t == r.home.color ? r.home.controller : r.away.controller];
+      }
+    }
+    EXPECT_EQ(halves[ControllerKind::kFuzzy], 2) << "pair " << pair;
+    EXPECT_EQ(halves[ControllerKind::kProportional], 2) << "pair " << pair;
+  }
+  const BenchSummary s = Summarize(Results(records));
+  EXPECT_EQ(s.home.halves_kicked_off, s.away.halves_kicked_off);
+}
+
+TEST(BenchTest, RecordsMinusTimingAreIdenticalForOneAndTwoJobs) {
+  BenchOptions one = Short(4, 3.0), two = one;
+  two.jobs = 2;
+  const auto a = RunBench(one), b = RunBench(two);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(io::ToJson(a[i], false).dump(), io::ToJson(b[i], false).dump()) << i;
+  }
+  // And different matches do differ in more than their seed.
+  io::json x = io::ToJson(a[0], false), y = io::ToJson(a[2], false);
+  x.erase("seed"), y.erase("seed"), x.erase("index"), y.erase("index");
+  EXPECT_NE(x.dump(), y.dump());
+}
+
+TEST(BenchTest, CheckRecordsRefusesOtherRunsAndDuplicatesAndListsMissingIndices) {
+  BenchOptions b = Short(6);
+  const io::json run = RunIdentity(b);
+  auto rec = [&](std::int64_t i, const io::json& r) {
+    io::Record x;
+    x.run = r;
+    x.result.index = i;
+    return SourcedRecord{x, "f.jsonl:" + std::to_string(i + 1)};
+  };
+  // Missing indices include those after the highest present: the run knows its total.
+  EXPECT_EQ(CheckRecords({rec(0, run), rec(1, run), rec(3, run)}),
+            (std::vector<std::int64_t>{2, 4, 5}));
+  try {
+    CheckRecords({rec(0, run), rec(0, run)});
+    FAIL();
+  } catch (const io::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("appears twice"), std::string::npos) << e.what();
+  }
+  BenchOptions other = b;
+  other.match.latency_ms = 70;
+  try {
+    CheckRecords({rec(0, run), rec(1, RunIdentity(other))});
+    FAIL();
+  } catch (const io::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("f.jsonl:2: record of a different run"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("run.latency_ms: 35 vs 70"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(CheckRecords({rec(6, run)}), io::ConfigError);  // beyond the run's matches
+}
+
+TEST(BenchTest, ResumeAfterAKilledWriterGivesTheUninterruptedSummary) {
+  const BenchOptions b = Short(6);
+  const std::string full = Temp("sb_bench_full.jsonl"), cut = Temp("sb_bench_cut.jsonl");
+  std::filesystem::remove(full);
+  std::filesystem::remove(cut);
+  const BenchFileRun whole = RunBenchToFile(b, full, false);
+  EXPECT_EQ(whole.played, 6);
+  // What a writer killed during match 3 leaves: two lines and half of a third.
+  std::string text;
+  {
+    std::ifstream in(full, std::ios::binary);
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  std::size_t end = 0;
+  for (int k = 0; k < 2; ++k) end = text.find('\n', end) + 1;
+  {
+    std::ofstream out(cut, std::ios::binary);
+    out << text.substr(0, end + 40);
+  }
+  EXPECT_THROW(RunBenchToFile(b, cut, /*resume=*/false), io::ConfigError);  // never clobbers
+  BenchOptions other = b;
+  other.match.latency_ms = 0;
+  EXPECT_THROW(RunBenchToFile(other, cut, /*resume=*/true), io::ConfigError);
+  const BenchFileRun resumed = RunBenchToFile(b, cut, /*resume=*/true);
+  EXPECT_EQ(resumed.reused, 2);
+  EXPECT_EQ(resumed.played, 4);
+  EXPECT_EQ(ToJson(Summarize(Results(resumed.records))).dump(),
+            ToJson(Summarize(Results(whole.records))).dump());
+  for (std::size_t i = 0; i < whole.records.size(); ++i) {
+    EXPECT_EQ(io::ToJson(resumed.records[i], false).dump(),
+              io::ToJson(whole.records[i], false).dump());
+  }
+  // A second resume has nothing left to play.
+  EXPECT_EQ(RunBenchToFile(b, cut, true).played, 0);
+  std::filesystem::remove(full);
+  std::filesystem::remove(cut);
+}
+
+}  // namespace
+}  // namespace sb::bench

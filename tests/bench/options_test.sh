@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# bench options that do not apply are errors (exit 2, naming them), and
+# --config honours the file's seed: like match --config.
+set -euo pipefail
+bin="$1"
+dir="$(mktemp -d)"
+trap 'rm -rf "$dir"' EXIT
+refused() {  # refused "message" args...
+  local msg="$1"
+  shift
+  set +e
+  "$bin" bench "$@" > /dev/null 2> "$dir/err.txt"
+  local rc=$?
+  set -e
+  if [ "$rc" -ne 2 ] || ! grep -q -- "$msg" "$dir/err.txt"; then
+    echo "FAIL: bench $* -> exit $rc, stderr:"
+    cat "$dir/err.txt"
+    exit 1
+  fi
+}
+refused "--shard applies to the goal-rate bench only" --drill shoot --shard 0/2
+refused "--shard applies to the goal-rate bench only" --sweep latency=0,35 --shard 0/2
+refused "--drill and --sweep: choose one" --drill shoot --sweep latency=0
+refused "--trials and --time-limit apply to --drill only" --trials 5
+refused "--trials and --time-limit apply to --drill only" --time-limit 3
+refused "--plot applies to --sweep only" --plot x.png
+refused "--matches does not apply to --drill" --drill shoot --matches 4
+refused "--resume needs --out FILE" --resume
+refused "--resume applies to the goal-rate bench only" --drill shoot --resume --out x.json
+refused "'pid' is not fuzzy | proportional" --home pid
+refused "'video' is not vision | truth" --mode video
+# The config file's seed: is the base seed unless --seed is given.
+printf 'mode: truth\nduration_s: 3\nseed: 5\n' > "$dir/cfg.yaml"
+"$bin" bench --config "$dir/cfg.yaml" --matches 2 --out "$dir/a.jsonl" --json > "$dir/a.json"
+"$bin" bench --mode truth --duration 3 --seed 5 --matches 2 --json > "$dir/b.json"
+"$bin" bench --mode truth --duration 3 --seed 6 --matches 2 --json > "$dir/c.json"
+diff "$dir/a.json" "$dir/b.json"
+! diff -q "$dir/a.json" "$dir/c.json" > /dev/null
+grep -q '"base_seed":5' "$dir/a.jsonl"
+grep -q '"config_hash":"0x' "$dir/a.jsonl"
+echo "bench options: ok"

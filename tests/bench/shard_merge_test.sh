@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# A benchmark split into 2 shards and merged gives exactly the summary and the
+# records (minus "timing") of one run; --jobs 2 gives those of --jobs 1; shards
+# hold whole swapped pairs; merge refuses records of another run and reports
+# missing matches. Usage: shard_merge_test.sh SOCCERBENCH MODE DURATION_S
+set -euo pipefail
+bin="$1"
+mode="$2"
+duration="$3"
+here="$(cd "$(dirname "$0")" && pwd)"
+py() { python3 "$here/jsonl.py" "$@"; }
+dir="$(mktemp -d)"
+trap 'rm -rf "$dir"' EXIT
+args=(--matches 4 --duration "$duration" --mode "$mode" --seed 5)
+"$bin" bench "${args[@]}" --json --out "$dir/all.jsonl" > "$dir/one.json"
+"$bin" bench "${args[@]}" --shard 0/2 --out "$dir/s0.jsonl" > /dev/null
+"$bin" bench "${args[@]}" --shard 1/2 --out "$dir/s1.jsonl" > /dev/null
+"$bin" merge "$dir/s1.jsonl" "$dir/s0.jsonl" --json > "$dir/merged.json"
+diff "$dir/one.json" "$dir/merged.json"
+# Pairs stay together: shard 0 of 2 holds matches 0 and 1.
+test "$(py indices "$dir/s0.jsonl")" = "0 1"
+test "$(py indices "$dir/s1.jsonl")" = "2 3"
+# Two jobs give the same summary and records as one.
+"$bin" bench "${args[@]}" --jobs 2 --json --out "$dir/j2.jsonl" > "$dir/two.json"
+diff "$dir/one.json" "$dir/two.json"
+py same "$dir/all.jsonl" "$dir/j2.jsonl"
+py same "$dir/all.jsonl" <(cat "$dir/s0.jsonl" "$dir/s1.jsonl")
+# One shard alone: merge lists the missing matches, including those after the highest.
+"$bin" merge "$dir/s0.jsonl" --json > "$dir/half.json" 2> "$dir/half.err"
+grep -q '"missing_indices": \[' "$dir/half.json"
+python3 -c 'import json,sys; m=json.load(open(sys.argv[1]))["missing_indices"]; assert m == [2, 3], m' "$dir/half.json"
+grep -q "2 of the run's matches are missing" "$dir/half.err"
+# Records of another run (a different latency) are refused, naming the difference.
+py retime "$dir/s1.jsonl" latency_ms 70 > "$dir/other.jsonl"
+set +e
+"$bin" merge "$dir/s0.jsonl" "$dir/other.jsonl" 2> "$dir/err.txt"
+rc=$?
+set -e
+test "$rc" -eq 2
+grep -q "other.jsonl:1: record of a different run" "$dir/err.txt"
+grep -q "run.latency_ms: 35 vs 70" "$dir/err.txt"
+echo "shard merge ($mode): identical summaries and records"

@@ -1,0 +1,120 @@
+#include "io/scenario_io.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "common/angle.h"
+
+namespace sb::io {
+namespace {
+
+using match::ControllerKind;
+using match::Mode;
+
+std::string ErrorOf(const std::string& text) {
+  try {
+    ParseScenario(text, "s.yaml");
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ScenarioIoTest, ReadsPlacementOptionsAndExpectations) {
+  const Scenario s = ParseScenario(R"(
+name: shot
+seed: 7
+mode: truth
+duration_s: 6
+latency_ms: 70
+controllers: {yellow: proportional, blue: fuzzy}
+keeper_controllers: {blue: proportional}
+referee: {two_halves: false, stuck_s: 2}
+camera: {noise_sigma: 8, drop_rate: 0.1}
+truth_noise: {pos_sigma_mm: 2, heading_sigma_deg: 1}
+ball: {pos: [0.3, 0.1], vel: [-0.5, 0]}
+robots:
+  - {robot: yellow1, pose: [-0.2, 0.0, 90], vel: [0.1, 0, 0]}
+  - {robot: blue0, pose: [0.7, 0.0, 180], goto: [0.6, 0.1, 0]}
+expect:
+  goal_within_s: 5
+  no_goal_against: yellow
+  robot_reaches_pose_within_s: {robot: blue0, pose: [0.6, 0.1, 0], tol_m: 0.03, tol_deg: 10, s: 3}
+expect_fail_with: [proportional]
+)",
+                                   "s.yaml");
+  EXPECT_EQ(s.name, "shot");
+  EXPECT_EQ(s.seed, 7u);
+  EXPECT_EQ(s.options.mode, Mode::kTruth);
+  EXPECT_EQ(s.options.latency_ms, 70);
+  EXPECT_EQ(s.options.yellow_controller, ControllerKind::kProportional);
+  EXPECT_EQ(s.options.blue_keeper_controller, ControllerKind::kProportional);
+  EXPECT_FALSE(s.options.yellow_keeper_controller.has_value());
+  EXPECT_FALSE(s.options.two_halves);
+  EXPECT_DOUBLE_EQ(*s.options.stuck_s, 2.0);
+  EXPECT_DOUBLE_EQ(*s.options.camera.noise_sigma, 8.0);
+  EXPECT_DOUBLE_EQ(s.options.truth_noise.pos_sigma_m, 0.002);
+  EXPECT_NEAR(s.options.truth_noise.heading_sigma_rad, DegToRad(1.0), 1e-12);
+  ASSERT_TRUE(s.options.initial.ball.has_value());
+  EXPECT_DOUBLE_EQ(s.options.initial.ball->vel.x, -0.5);
+  EXPECT_TRUE(s.options.initial.explicit_robots);
+  ASSERT_EQ(s.options.initial.robots.size(), 2u);
+  EXPECT_NEAR(s.options.initial.robots[0].pose.theta, kPi / 2, 1e-12);
+  EXPECT_EQ(s.options.initial.robots[1].id, (RobotId{TeamColor::kBlue, 0}));
+  ASSERT_TRUE(s.options.initial.robots[1].goto_target.has_value());
+  ASSERT_TRUE(s.expect.goal_within.has_value());
+  EXPECT_EQ(s.expect.goal_within->team, TeamColor::kYellow);
+  EXPECT_DOUBLE_EQ(s.expect.goal_within->s, 5.0);
+  EXPECT_EQ(s.expect.no_goal_against, TeamColor::kYellow);
+  ASSERT_EQ(s.expect.reach.size(), 1u);
+  EXPECT_NEAR(s.expect.reach[0].tol_rad, DegToRad(10.0), 1e-12);
+  EXPECT_EQ(s.expect_fail_with, std::vector<ControllerKind>{ControllerKind::kProportional});
+}
+
+TEST(ScenarioIoTest, UnknownKeysAndBadValuesNameFileLineAndKey) {
+  EXPECT_EQ(ErrorOf("seed: 1\nspeed: 3\n"), "s.yaml:2: speed: unknown key");
+  EXPECT_EQ(ErrorOf("camera:\n  noise: 3\n"), "s.yaml:2: camera.noise: unknown key");
+  EXPECT_NE(ErrorOf("duration_s: -1\n").find("s.yaml:1: duration_s: must be in"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("mode: video\n").find("s.yaml:1: mode:"), std::string::npos);
+  EXPECT_NE(ErrorOf("controllers: {yellow: pid}\n").find("controllers.yellow"), std::string::npos);
+  EXPECT_NE(ErrorOf("robots:\n  - {robot: red0, pose: [0, 0, 0]}\n").find("s.yaml:2: robots.robot"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("robots:\n  - {robot: yellow0, pose: [0, 0]}\n").find("robots.pose"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("ball: {pos: [0, .nan]}\n").find("ball.pos"), std::string::npos);
+  EXPECT_NE(ErrorOf("expect: {goal_within: 3}\n").find("expect.goal_within: unknown key"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("expect_fail_with: [pid]\n").find("expect_fail_with"), std::string::npos);
+  // Choices are named with every allowed value, from the one table of the enum.
+  EXPECT_EQ(ErrorOf("predictor: ukf\n"), "s.yaml:1: predictor: 'ukf' is not kalman | gh");
+  EXPECT_EQ(ErrorOf("controllers: {blue: pid}\n"),
+            "s.yaml:1: controllers.blue: 'pid' is not fuzzy | proportional");
+  EXPECT_NE(ErrorOf("seed: [1\n").find("YAML syntax error"), std::string::npos);
+  EXPECT_NE(ErrorOf("truth_noise: {pos_sigma_mm: abc}\n").find("truth_noise.pos_sigma_mm"),
+            std::string::npos);
+}
+
+TEST(ScenarioIoTest, DefaultsToKickoffAndTruthMode) {
+  const Scenario s = ParseScenario("seed: 3\n", "k.yaml");
+  EXPECT_FALSE(s.options.initial.explicit_robots);
+  EXPECT_EQ(s.options.mode, Mode::kTruth);
+  EXPECT_EQ(s.name, "k");
+  EXPECT_TRUE(s.expect.robots_stay_inside);
+}
+
+TEST(ScenarioIoTest, EveryShippedScenarioLoads) {
+  int n = 0;
+  for (const auto& f : std::filesystem::directory_iterator(SB_SOURCE_DIR "/scenarios")) {
+    if (f.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(f.path().string());
+    EXPECT_NO_THROW(LoadScenario(f.path().string()));
+    ++n;
+  }
+  EXPECT_GE(n, 15);
+}
+
+}  // namespace
+}  // namespace sb::io
