@@ -1,7 +1,6 @@
 #include "controller/fuzzy.h"
 
 #include <cmath>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
@@ -98,18 +97,6 @@ FuzzyController::FuzzyController(const MotionLimits& limits, const MotionGains& 
 }
 
 FuzzyController::~FuzzyController() = default;
-
-std::unique_ptr<FuzzyController> FuzzyController::FromFile(const MotionLimits& limits,
-                                                           const MotionGains& gains,
-                                                           const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) Fail("'" + path + "'", "cannot open file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const bool is_fis = path.size() >= 4 && (path.compare(path.size() - 4, 4, ".fis") == 0 ||
-                                           path.compare(path.size() - 4, 4, ".FIS") == 0);
-  return std::make_unique<FuzzyController>(limits, gains, ss.str(), "'" + path + "'", is_fis);
-}
 
 FuzzyInputs FuzzyController::Inputs(const Pose2& robot, const Pose2& target) {
   // SI -> paper units: cm and degrees. theta_r from the desired heading (rule 1's frame),

@@ -55,11 +55,6 @@ class FuzzyController : public MotionController {
   FuzzyController(const FuzzyController&) = delete;
   FuzzyController& operator=(const FuzzyController&) = delete;
 
-  /// Reads a .fll (or .fis, by extension) file and builds the controller from it.
-  static std::unique_ptr<FuzzyController> FromFile(const MotionLimits& limits,
-                                                   const MotionGains& gains,
-                                                   const std::string& path);
-
   /// See MotionController::Drive.
   WheelCommand Drive(const Pose2& robot, const Pose2& target) const override;
   /// ControllerKind::kFuzzy.

@@ -32,23 +32,24 @@ const std::string& EmbeddedFll() {
 
 std::unique_ptr<MotionController> MakeMotionController(ControllerKind kind,
                                                        const MotionLimits& limits,
-                                                       const std::string& fll_path) {
-  return MakeMotionController(kind, limits, fll_path, MotionGains{});
+                                                       const RuleBase* rules) {
+  return MakeMotionController(kind, limits, rules, MotionGains{});
 }
 
 std::unique_ptr<MotionController> MakeMotionController(ControllerKind kind,
                                                        const MotionLimits& limits,
-                                                       const std::string& fll_path,
+                                                       const RuleBase* rules,
                                                        const MotionGains& gains) {
   switch (kind) {
     case ControllerKind::kProportional:
       return std::make_unique<ProportionalController>(limits, gains);
     case ControllerKind::kFuzzy:
-      if (fll_path.empty()) {
+      if (!rules) {
         return std::make_unique<FuzzyController>(limits, gains, EmbeddedFll(),
                                                  "embedded fuzzy_shoot.fll", false);
       }
-      return FuzzyController::FromFile(limits, gains, fll_path);
+      return std::make_unique<FuzzyController>(limits, gains, rules->text, rules->source,
+                                               rules->fis);
   }
   throw std::invalid_argument("MakeMotionController: unknown controller kind");
 }

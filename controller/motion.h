@@ -37,21 +37,27 @@ class MotionController {
   virtual ControllerKind kind() const = 0;
 };
 
+/// A fuzzy rule base as text, read by io::LoadRuleBase (the controller reads no files).
+struct RuleBase {
+  std::string text;    ///< FuzzyLite Language, or MATLAB .fis when `fis`
+  std::string source;  ///< where it came from, for messages ("'rules.fll'")
+  bool fis = false;    ///< text is a MATLAB .fis file
+};
+
 /// Throws std::invalid_argument "MotionController::Drive: <what> pose is not finite".
 void RequireFinitePose(const Pose2& p, const char* what);
 
 /// The controller of `kind`: proportional (eq. 2 + final turn) or fuzzy (eqs. 7-16 blended by
-/// the rule base). fll_path: "" = the shipped rule base embedded at build time; otherwise a
-/// FuzzyLite Language file, or a MATLAB .fis file (by extension). A missing or malformed
-/// file -> std::invalid_argument naming it.
+/// the rule base). rules: nullptr = the shipped rule base embedded at build time. A
+/// malformed rule base -> std::invalid_argument naming its source.
 std::unique_ptr<MotionController> MakeMotionController(ControllerKind kind,
                                                        const MotionLimits& limits,
-                                                       const std::string& fll_path = "");
+                                                       const RuleBase* rules = nullptr);
 
 /// As above with explicit gains (default-constructed MotionGains are the paper's).
 std::unique_ptr<MotionController> MakeMotionController(ControllerKind kind,
                                                        const MotionLimits& limits,
-                                                       const std::string& fll_path,
+                                                       const RuleBase* rules,
                                                        const MotionGains& gains);
 
 /// Path of the shipped rule base in the source tree (compile definition SB_CONTROLLER_DIR).

@@ -5,6 +5,7 @@ add_library(sb_io
   camera_io.cc
   files.cc
   record.cc
+  rules_io.cc
   scenario_io.cc
   vision_io.cc
   yaml_util.cc

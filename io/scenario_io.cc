@@ -82,6 +82,17 @@ TeamWithin ReadTeamWithin(StrictMap& m, const std::string& key, TeamColor dflt) 
   return t;
 }
 
+// The required `robot: yellow1` key of a mapping.
+RobotId ReadRobot(StrictMap& r) {
+  std::string name;
+  r.Require("robot", &name);
+  try {
+    return ParseRobotName(name);
+  } catch (const std::invalid_argument& ex) {
+    r.Fail(r.Raw("robot"), "robot", ex.what());
+  }
+}
+
 Pose2 PoseFromDegrees(const std::vector<double>& v) {
   return {v[0], v[1], v.size() > 2 ? WrapAngle(DegToRad(v[2])) : 0.0};
 }
@@ -118,13 +129,7 @@ void ReadExpectations(StrictMap& e, TeamColor test_team, Expectations* x) {
     for (const YAML::Node& item : items) {
       StrictMap r(item, e.file(), "expect.robot_reaches_pose_within_s");
       PoseWithin p;
-      std::string name;
-      r.Require("robot", &name);
-      try {
-        p.robot = ParseRobotName(name);
-      } catch (const std::invalid_argument& ex) {
-        r.Fail(r.Raw("robot"), "robot", ex.what());
-      }
+      p.robot = ReadRobot(r);
       if (!r.Has("pose")) r.Fail(item, "pose", "is missing");
       const auto v = ReadNumbers(r, "pose", 2, 3);
       p.pose = PoseFromDegrees(v);
@@ -142,13 +147,15 @@ void ReadExpectations(StrictMap& e, TeamColor test_team, Expectations* x) {
   e.Finish();
 }
 
-Scenario ParseNode(const YAML::Node& root, const std::string& file, bool allow_expect) {
+Scenario ParseNode(const YAML::Node& root, const std::string& file, bool allow_expect,
+                   const MatchOptions& base = MatchOptions{}) {
   StrictMap m(root, file);
   Scenario s;
+  s.options = base;
   s.file = file;
   s.name = std::filesystem::path(file).stem().string();
   // Scenarios test behaviour: truth mode unless vision is the point. Match
-  // configs keep the match defaults.
+  // configs start from the command's defaults.
   if (allow_expect) s.options.mode = Mode::kTruth;
   m.Get("name", &s.name);
   m.Get("description", &s.description);
@@ -287,13 +294,8 @@ void ReadMatchOptions(StrictMap& m, MatchOptions* o) {
     for (const auto& node : robots) {
       StrictMap r(node, m.file(), "robots");
       RobotSetup rs;
-      std::string name;
-      r.Require("robot", &name);
-      try {
-        rs.id = ParseRobotName(name);
-      } catch (const std::invalid_argument& ex) {
-        r.Fail(r.Raw("robot"), "robot", ex.what());
-      }
+      rs.id = ReadRobot(r);
+      const std::string name = RobotName(rs.id);
       for (const auto& prev : init.robots) {
         if (prev.id == rs.id) r.Fail(r.Raw("robot"), "robot", name + " is listed twice");
       }
@@ -324,9 +326,9 @@ Scenario ParseScenario(const std::string& text, const std::string& name) {
   return ParseNode(LoadYamlString(text, name), name, /*allow_expect=*/true);
 }
 
-MatchConfigFile LoadMatchConfigFile(const std::string& path) {
+MatchConfigFile LoadMatchConfigFile(const std::string& path, const MatchOptions& base) {
   const YAML::Node root = LoadYamlFile(path);
-  const Scenario s = ParseNode(root, path, /*allow_expect=*/false);
+  const Scenario s = ParseNode(root, path, /*allow_expect=*/false, base);
   MatchConfigFile out;
   out.options = s.options;
   if (root.IsMap() && root["seed"]) out.seed = s.seed;

@@ -33,8 +33,10 @@ struct MatchConfigFile {
   std::uint64_t content_hash = 0;     ///< FNV-1a of the file's bytes (in bench records)
 };
 
-/// Loads a match config file; throws ConfigError "file:line: key: message".
-MatchConfigFile LoadMatchConfigFile(const std::string& path);
+/// Loads a match config file over `base` (the command's defaults: the file sets what it
+/// names, the rest keeps base's value); throws ConfigError "file:line: key: message".
+MatchConfigFile LoadMatchConfigFile(const std::string& path,
+                                    const MatchOptions& base = MatchOptions{});
 
 /// "yellow0" .. "blue2" -> RobotId; throws std::invalid_argument.
 RobotId ParseRobotName(const std::string& s);

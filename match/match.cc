@@ -141,7 +141,8 @@ MatchResult RunMatch(const MatchConfig& cfg, std::uint64_t seed, MatchObserver* 
   std::map<ControllerKind, std::shared_ptr<const controller::MotionController>> motions;
   auto motion = [&](ControllerKind kind) {
     auto& m = motions[kind];
-    if (!m) m = controller::MakeMotionController(kind, cfg.limits, cfg.fll_path);
+    if (!m)
+      m = controller::MakeMotionController(kind, cfg.limits, cfg.rules ? &*cfg.rules : nullptr);
     return m;
   };
   const controller::TeamStrategy yellow(cfg.strategy, motion(o.yellow_controller));

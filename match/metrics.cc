@@ -2,22 +2,32 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "common/angle.h"
 
 namespace sb::match {
+namespace {
+
+// The active robot nearest the ball and its centre distance (-1 when none is active).
+std::pair<int, double> NearestRobot(const WorldState& w) {
+  int nearest = -1;
+  double best = 1e9;
+  for (int i = 0; i < kNumRobots; ++i) {
+    if (!w.robots[i].active) continue;
+    const double d = Norm(Vec2{w.robots[i].pose.x, w.robots[i].pose.y} - w.ball.pos);
+    if (d < best) best = d, nearest = i;
+  }
+  return {nearest, best};
+}
+
+}  // namespace
 
 std::optional<int> TouchDetector::OnFrame(const WorldState& w) {
   std::optional<int> out;
   if (last_ && Norm(w.ball.vel - last_->vel) >= p_.dv_mps) {
-    int nearest = -1;
-    double best = 1e9;
-    for (int i = 0; i < kNumRobots; ++i) {
-      if (!w.robots[i].active) continue;
-      const double d = Norm(Vec2{w.robots[i].pose.x, w.robots[i].pose.y} - w.ball.pos);
-      if (d < best) best = d, nearest = i;
-    }
-    if (nearest >= 0 && best <= p_.reach_m) out = nearest;
+    const auto [nearest, dist] = NearestRobot(w);
+    if (nearest >= 0 && dist <= p_.reach_m) out = nearest;
   }
   last_ = w.ball;
   return out;
@@ -31,14 +41,8 @@ ShotCounter::ShotCounter(const FieldGeometry& f, const BallParams& b, const Para
 
 void ShotCounter::OnFrame(const WorldState& w, double time_s) {
   // Possession: the nearest active robot, if near enough.
-  int nearest = -1;
-  double best = 1e9;
-  for (int i = 0; i < kNumRobots; ++i) {
-    if (!w.robots[i].active) continue;
-    const double d = Norm(Vec2{w.robots[i].pose.x, w.robots[i].pose.y} - w.ball.pos);
-    if (d < best) best = d, nearest = i;
-  }
-  if (nearest >= 0 && best <= p_.possession_reach_m) {
+  const auto [nearest, dist] = NearestRobot(w);
+  if (nearest >= 0 && dist <= p_.possession_reach_m) {
     ++teams_[static_cast<int>(RobotAt(nearest).team)].possession_frames;
   }
   if (const std::optional<int> who = touch_.OnFrame(w)) CountShot(RobotAt(*who).team, w, time_s);

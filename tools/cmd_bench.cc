@@ -116,7 +116,9 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
       bench::BenchOptions b;
       // Options given on the command line win over the config file.
       if (!a->config.empty()) {
-        const io::MatchConfigFile f = io::LoadMatchConfigFile(a->config);
+        match::MatchOptions defaults;
+        defaults.mode = match::Mode::kTruth;  // the bench's own default
+        const io::MatchConfigFile f = io::LoadMatchConfigFile(a->config, defaults);
         b.match = f.options;
         b.config_hash = f.content_hash;
         if (f.seed && !o_seed->count()) a->seed = *f.seed;

@@ -30,7 +30,7 @@ refused "--resume applies to the goal-rate bench only" --drill shoot --resume --
 refused "'pid' is not fuzzy | proportional" --home pid
 refused "'video' is not vision | truth" --mode video
 # The config file's seed: is the base seed unless --seed is given.
-printf 'mode: truth\nduration_s: 3\nseed: 5\n' > "$dir/cfg.yaml"
+printf 'duration_s: 3\nseed: 5\n' > "$dir/cfg.yaml"  # no mode: the bench's default, truth
 "$bin" bench --config "$dir/cfg.yaml" --matches 2 --out "$dir/a.jsonl" --json > "$dir/a.json"
 "$bin" bench --mode truth --duration 3 --seed 5 --matches 2 --json > "$dir/b.json"
 "$bin" bench --mode truth --duration 3 --seed 6 --matches 2 --json > "$dir/c.json"

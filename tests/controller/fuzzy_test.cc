@@ -28,9 +28,19 @@ std::string WriteTemp(const std::string& name, const std::string& text) {
   return path;
 }
 
+// What io::LoadRuleBase does, here so the controller tests need no io library.
+std::unique_ptr<FuzzyController> FromFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const bool fis = path.size() > 4 && path.substr(path.size() - 4) == ".fis";
+  return std::make_unique<FuzzyController>(MotionLimits{}, MotionGains{}, ss.str(),
+                                           "'" + path + "'", fis);
+}
+
 std::string ExpectInvalid(const std::string& path) {
   try {
-    FuzzyController::FromFile(MotionLimits{}, MotionGains{}, path);
+    FromFile(path);
   } catch (const std::invalid_argument& e) {
     return e.what();
   }
@@ -39,7 +49,7 @@ std::string ExpectInvalid(const std::string& path) {
 }
 
 TEST(ControllerFuzzyRuleBase, ShippedFileLoadsAndMatchesTheEmbeddedCopy) {
-  auto c = FuzzyController::FromFile(MotionLimits{}, MotionGains{}, DefaultFllPath());
+  auto c = FromFile(DefaultFllPath());
   EXPECT_EQ(c->num_rules(), 26u);
   std::ifstream in(DefaultFllPath());
   std::stringstream ss;
@@ -75,11 +85,10 @@ TEST(ControllerFuzzyRuleBase, AllRulesFireOnAGrid) {
 }
 
 TEST(ControllerFuzzyRuleBase, MalformedOrMissingFilesAreRefusedWithTheFileName) {
-  std::string msg = ExpectInvalid("/nonexistent/dir/rules.fll");
-  EXPECT_NE(msg.find("/nonexistent/dir/rules.fll"), std::string::npos) << msg;
+  // (A missing file is io::LoadRuleBase's to refuse: tests/io.)
   // Not an FLL file at all: fuzzylite's parse error, with the file name.
   std::string path = WriteTemp("garbage.fll", "hello world\n");
-  msg = ExpectInvalid(path);
+  std::string msg = ExpectInvalid(path);
   EXPECT_NE(msg.find(path), std::string::npos) << msg;
   EXPECT_NE(msg.find("import error"), std::string::npos) << msg;
   // Valid FLL that lacks an input the controller needs.
@@ -114,7 +123,8 @@ TEST(ControllerFuzzyRuleBase, UserFileWithoutRecompiling) {
     text.replace(p, 38, "left is forward and right is forward");
   }
   const std::string path = WriteTemp("forward_only.fll", text);
-  auto user = MakeMotionController(ControllerKind::kFuzzy, MotionLimits{}, path);
+  const RuleBase rules{text, "'" + path + "'", false};
+  auto user = MakeMotionController(ControllerKind::kFuzzy, MotionLimits{}, &rules);
   // Target straight behind: shipped goes backward, the user's goes forward (turning).
   const Pose2 robot{0, 0, 0}, target{-0.3, 0.0, 0.0};
   const WheelCommand a = Shipped()->Drive(robot, target);
@@ -127,7 +137,7 @@ TEST(ControllerFuzzyRuleBase, MatlabFisThroughTheImporter) {
   // Export the shipped engine as .fis with fuzzylite and load it back through FisImporter.
   std::unique_ptr<fl::Engine> e(fl::FllImporter().fromString(EmbeddedFll()));
   const std::string path = WriteTemp("shipped.fis", fl::FisExporter().toString(e.get()));
-  auto fis = FuzzyController::FromFile(MotionLimits{}, MotionGains{}, path);
+  auto fis = FromFile(path);
   auto fll = Shipped();
   for (double tr = -170.0; tr < 180.0; tr += 37.0) {
     for (double tt = -175.0; tt < 180.0; tt += 41.0) {

@@ -11,7 +11,7 @@ set(SB_SCENARIOS_BOTH
   static_shot_right static_shot_left static_shot_wing rolling_intercept facing_away
   turn_in_place wall_bounce shot_around_goalkeeper goalkeeper_save ball_in_corner
   extra_latency truth_noise vision_static_shot vision_heavy_noise vision_dropped_frames
-  vision_tilted_camera)
+  vision_tilted_camera zero_latency)
 set(SB_SCENARIOS_ONE kickoff free_ball robots_colliding head_on_goto)
 foreach(name ${SB_SCENARIOS_BOTH})
   foreach(c fuzzy proportional)
