@@ -4,11 +4,13 @@
 add_library(sb_bench
   bench.cc
   drill.cc
+  posture.cc
   progress.cc
   scenario_check.cc
   stats.cc
   summary.cc
   sweep.cc
+  tune.cc
 )
 add_library(sb::bench ALIAS sb_bench)
-target_link_libraries(sb_bench PUBLIC sb::match sb::io Threads::Threads)
+target_link_libraries(sb_bench PUBLIC sb::match sb::io Threads::Threads PRIVATE NLopt::nlopt)

@@ -12,7 +12,12 @@
 
 namespace sb::bench {
 
-MatchOptions DrillTrialOptions(const DrillOptions& d, int k, ControllerKind controller) {
+std::vector<DrillEntry> PaperEntries() {
+  return {{"fuzzy", ControllerKind::kFuzzy, {}},
+          {"proportional", ControllerKind::kProportional, {}}};
+}
+
+MatchOptions DrillTrialOptions(const DrillOptions& d, int k, const DrillEntry& entry) {
   Rng rng(Derive(d.seed, 0x6472696c6cull + static_cast<std::uint64_t>(k)));
   MatchOptions o = d.base;
   o.mode = d.mode;
@@ -20,7 +25,8 @@ MatchOptions DrillTrialOptions(const DrillOptions& d, int k, ControllerKind cont
   o.two_halves = false;
   o.referee = true;
   o.yellow_defends_left = true;  // yellow attacks +x
-  o.yellow_controller = controller;
+  o.yellow_controller = entry.kind;
+  o.settings[0] = entry.settings;
   o.initial = {};
   o.initial.explicit_robots = true;
   match::RobotSetup r;
@@ -39,12 +45,12 @@ MatchOptions DrillTrialOptions(const DrillOptions& d, int k, ControllerKind cont
 std::vector<DrillResult> RunDrill(const DrillOptions& d) {
   if (d.trials < 1) throw std::invalid_argument("drill: trials must be >= 1");
   std::vector<DrillResult> out;
-  const int nc = static_cast<int>(d.controllers.size());
+  const int nc = static_cast<int>(d.entries.size());
   ProgressLine progress(d.trials * nc, "drill trials");
   auto run = [&](int item) {
     const int c = item / d.trials, k = item % d.trials;
     match::MatchResult r =
-        match::RunMatch(match::BuildMatchConfig(DrillTrialOptions(d, k, d.controllers[c])),
+        match::RunMatch(match::BuildMatchConfig(DrillTrialOptions(d, k, d.entries[c])),
                         Derive(d.seed, 0x747269616cull + static_cast<std::uint64_t>(k)));
     progress.Tick();
     return r;
@@ -54,7 +60,7 @@ std::vector<DrillResult> RunDrill(const DrillOptions& d) {
   progress.Finish();
   for (int c = 0; c < nc; ++c) {
     DrillResult dr;
-    dr.controller = d.controllers[c];
+    dr.label = d.entries[c].label;
     dr.trials = d.trials;
     std::vector<double> times;
     for (int k = 0; k < d.trials; ++k) {
@@ -79,7 +85,7 @@ nlohmann::ordered_json DrillJson(const std::vector<DrillResult>& r) {
   nlohmann::ordered_json j = nlohmann::ordered_json::array();
   auto rnd = [](double v) { return std::round(v * 1e6) / 1e6; };
   for (const auto& d : r) {
-    j.push_back({{"controller", ChoiceName(d.controller)},
+    j.push_back({{"controller", d.label},
                  {"trials", d.trials},
                  {"goals", d.goals},
                  {"success_rate", rnd(d.rate.estimate)},

@@ -144,6 +144,19 @@ MeanCi PairedDifference(const std::vector<double>& a, const std::vector<double>&
   return MeanConfidence(d, level);
 }
 
+Interval QuantileInterval(const std::vector<double>& x, double q, double level) {
+  if (x.empty()) throw std::invalid_argument("QuantileInterval: empty sample");
+  std::vector<double> s = x;
+  std::sort(s.begin(), s.end());
+  const double n = static_cast<double>(s.size());
+  const double z = NormalQuantile(0.5 + 0.5 * level);
+  const double half = z * std::sqrt(n * q * (1.0 - q));
+  const auto rank = [&](double r) {
+    return s[static_cast<std::size_t>(std::clamp(r, 0.0, n - 1.0))];
+  };
+  return {Quantile(s, q), rank(std::floor(n * q - half) - 1.0), rank(std::ceil(n * q + half))};
+}
+
 Interval Wilson(int successes, int n, double level) {
   CheckLevel(level);
   if (n <= 0 || successes < 0 || successes > n) {

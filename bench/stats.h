@@ -47,6 +47,11 @@ MeanCi PairedDifference(const std::vector<double>& a, const std::vector<double>&
 /// Wilson score interval of a proportion successes / n (n > 0).
 Interval Wilson(int successes, int n, double level = 0.95);
 
+/// The q-quantile of a sample with a distribution-free interval from order statistics:
+/// the ranks n·q ∓ z·sqrt(n·q·(1−q)) (normal approximation to the binomial count of
+/// samples below the true quantile), clamped to the sample. Throws when empty.
+Interval QuantileInterval(const std::vector<double>& x, double q, double level = 0.95);
+
 /// Wins, draws and losses of one side over a series.
 struct WinDrawLoss {
   int wins = 0;    ///< matches the side won

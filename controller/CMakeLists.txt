@@ -12,6 +12,7 @@ configure_file(${CMAKE_CURRENT_SOURCE_DIR}/fuzzy_shoot_fll.h.in
 
 add_library(sb_controller
   fuzzy.cc
+  fuzzy_shape.cc
   motion.cc
   proportional.cc
   strategy.cc

@@ -89,8 +89,10 @@ FuzzyController::FuzzyController(const MotionLimits& limits, const MotionGains& 
       }
       if (!found) Fail(source_name, "rule does not set 'left': " + rule->getText());
       rule_kind_.push_back(kind);
+      rule_text_.push_back(rule->getText());
     }
   }
+  activation_total_.assign(rule_kind_.size(), 0.0);
   // Default when no rule fires (exactly at the posture): stand still.
   left_->setDefaultValue(0.0);
   right_->setDefaultValue(0.0);
@@ -142,6 +144,7 @@ FuzzyDetail FuzzyController::EvaluateInputs(const FuzzyInputs& in) const {
       for (const fl::Rule* rule : block->rules()) {
         const double a = rule->getActivationDegree();
         out.rule_activation.push_back(a);
+        activation_total_[i] += a;
         out.weight[static_cast<std::size_t>(rule_kind_[i++])] += a;
       }
     }
@@ -149,6 +152,17 @@ FuzzyDetail FuzzyController::EvaluateInputs(const FuzzyInputs& in) const {
   if (!std::isfinite(out.blended.left) || !std::isfinite(out.blended.right)) out.blended = {};
   out.blended = SaturateKeepRatio(out.blended, max_cmps);
   out.command = {0.01 * out.blended.left, 0.01 * out.blended.right};  // cm/s -> m/s
+  return out;
+}
+
+std::vector<RuleShare> FuzzyController::RuleShares() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  double total = 0.0;
+  for (double a : activation_total_) total += a;
+  std::vector<RuleShare> out;
+  for (std::size_t i = 0; i < rule_text_.size(); ++i) {
+    out.push_back({rule_text_[i], total > 0 ? activation_total_[i] / total : 0.0});
+  }
   return out;
 }
 

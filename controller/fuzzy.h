@@ -39,6 +39,12 @@ struct FuzzyDetail {
   WheelCommand command;                  ///< the same in m/s
 };
 
+/// One rule's share of the total activation over the calls so far.
+struct RuleShare {
+  std::string rule;         ///< the rule as written in the rule base
+  double activation_share;  ///< its summed activation / all rules' summed activation
+};
+
 /// Fuzzy motion controller. Each instance owns one fuzzylite engine, built once; Drive()
 /// only overwrites the Constant output terms and the inputs, then calls process(). The
 /// engine is mutable state behind a const interface, so a mutex serialises calls: safe from
@@ -68,6 +74,8 @@ class FuzzyController : public MotionController {
   std::size_t num_rules() const { return rule_kind_.size(); }
   /// Sub-controller selected (for the left wheel) by rule i.
   SubController rule_kind(std::size_t i) const { return rule_kind_.at(i); }
+  /// Each rule's share of the activation summed over every call so far, in file order.
+  std::vector<RuleShare> RuleShares() const;
 
   /// Converts a robot/target pair to the rule base's inputs.
   static FuzzyInputs Inputs(const Pose2& robot, const Pose2& target);
@@ -84,7 +92,9 @@ class FuzzyController : public MotionController {
   std::array<fl::Constant*, 3> left_terms_{};   // by SubController
   std::array<fl::Constant*, 3> right_terms_{};  // by SubController
   std::vector<SubController> rule_kind_;
-  mutable std::mutex mutex_;  // guards the engine's mutable evaluation state
+  std::vector<std::string> rule_text_;
+  mutable std::vector<double> activation_total_;  // per rule, summed over calls
+  mutable std::mutex mutex_;  // guards the engine's mutable evaluation state and the totals
 };
 
 }  // namespace sb::controller

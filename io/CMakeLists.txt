@@ -3,6 +3,7 @@
 # with file:line errors; atomic output files. The modules themselves read no files.
 add_library(sb_io
   camera_io.cc
+  controller_io.cc
   files.cc
   record.cc
   rules_io.cc

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/hash.h"
 #include "io/files.h"
 
 #ifndef SB_VERSION
@@ -69,6 +70,24 @@ std::string Hex(std::uint64_t v) {
   return o.str();
 }
 
+// A team's gains (exact) and its rule base's FNV-1a hash (null: the shipped one).
+json SettingsJson(const match::ControllerSettings& s) {
+  const controller::MotionGains& g = s.gains;
+  json rules = nullptr;
+  if (s.rules) {
+    Fnv1a h;
+    h.Add(s.rules->text);
+    rules = Hex(h.value());
+  }
+  return {{"k_d", g.k_d},
+          {"k_a", g.k_a},
+          {"k_a_turn", g.k_a_turn},
+          {"creep_speed_cmps", g.creep_speed_cmps},
+          {"creep_gain_per_s", g.creep_gain_per_s},
+          {"arrive_radius_cm", g.arrive_radius_cm},
+          {"rules_hash", rules}};
+}
+
 }  // namespace
 
 const char* ProgramVersion() { return SB_VERSION; }
@@ -113,6 +132,8 @@ json RunJson(const match::MatchOptions& o, std::uint64_t base_seed, std::int64_t
        {{"pos_sigma_m", o.truth_noise.pos_sigma_m},
         {"heading_sigma_rad", o.truth_noise.heading_sigma_rad},
         {"drop_rate", o.truth_noise.drop_rate}}},
+      {"controllers",
+       {{"home", SettingsJson(o.settings[0])}, {"away", SettingsJson(o.settings[1])}}},
       {"config_hash", config_hash ? json(Hex(*config_hash)) : json(nullptr)}};
 }
 
@@ -158,6 +179,18 @@ json ToJson(const Record& rec, bool timing) {
   }
   j["goals"] = goals;
   j["final_hash"] = r.final_hash;
+  if (!r.rule_stats[0].empty() || !r.rule_stats[1].empty()) {
+    json rs = json::object();
+    for (int team = 0; team < 2; ++team) {
+      if (r.rule_stats[team].empty()) continue;
+      json list = json::array();
+      for (const auto& s : r.rule_stats[team]) {
+        list.push_back({{"rule", s.rule}, {"activation_share", R(s.activation_share)}});
+      }
+      rs[TeamName(static_cast<TeamColor>(team))] = list;
+    }
+    j["rule_stats"] = rs;
+  }
   if (timing) {
     j["timing"] = {{"wall_s", R(r.timing.wall_s)},
                    {"realtime_factor", R(r.timing.realtime_factor)},

@@ -13,6 +13,7 @@
 
 #include "common/angle.h"
 #include "common/rng.h"
+#include "controller/fuzzy.h"
 #include "match/latency_queue.h"
 #include "match/metrics.h"
 #include "vision/calibration.h"
@@ -137,21 +138,31 @@ MatchResult RunMatch(const MatchConfig& cfg, std::uint64_t seed, MatchObserver* 
   auto predictor = predict::MakeBallPredictor(o.predictor, cfg.predictor);
   std::vector<predict::RobotFilter> filters(kNumRobots, predict::RobotFilter());
 
-  // Motion controllers by kind (shared by the robots that use them).
-  std::map<ControllerKind, std::shared_ptr<const controller::MotionController>> motions;
-  auto motion = [&](ControllerKind kind) {
-    auto& m = motions[kind];
-    if (!m)
-      m = controller::MakeMotionController(kind, cfg.limits, cfg.rules ? &*cfg.rules : nullptr);
+  // Motion controllers per team and kind, with the team's gains and rule base
+  // (shared by the team's robots that use them).
+  std::map<std::pair<int, ControllerKind>, std::shared_ptr<const controller::MotionController>>
+      motions;
+  auto motion = [&](TeamColor team, ControllerKind kind) {
+    auto& m = motions[{static_cast<int>(team), kind}];
+    if (!m) {
+      const ControllerSettings& s = o.settings[static_cast<int>(team)];
+      m = controller::MakeMotionController(kind, cfg.limits, s.rules ? &*s.rules : nullptr,
+                                           s.gains);
+    }
     return m;
   };
-  const controller::TeamStrategy yellow(cfg.strategy, motion(o.yellow_controller));
-  const controller::TeamStrategy blue(cfg.strategy, motion(o.blue_controller));
+  const controller::TeamStrategy yellow(cfg.strategy,
+                                        motion(TeamColor::kYellow, o.yellow_controller));
+  const controller::TeamStrategy blue(cfg.strategy, motion(TeamColor::kBlue, o.blue_controller));
   std::array<controller::TeamState, 2> team_state{};
   // Goalkeeper ablation: another controller for id 0 while it keeps goal / clears.
   std::array<std::shared_ptr<const controller::MotionController>, 2> keeper_motion{};
-  if (o.yellow_keeper_controller) keeper_motion[0] = motion(*o.yellow_keeper_controller);
-  if (o.blue_keeper_controller) keeper_motion[1] = motion(*o.blue_keeper_controller);
+  if (o.yellow_keeper_controller) {
+    keeper_motion[0] = motion(TeamColor::kYellow, *o.yellow_keeper_controller);
+  }
+  if (o.blue_keeper_controller) {
+    keeper_motion[1] = motion(TeamColor::kBlue, *o.blue_keeper_controller);
+  }
   // Robots driven straight to a pose (scenarios) instead of by the strategy.
   std::array<std::optional<Pose2>, kNumRobots> goto_target{};
   std::array<std::shared_ptr<const controller::MotionController>, kNumRobots> goto_motion{};
@@ -160,6 +171,7 @@ MatchResult RunMatch(const MatchConfig& cfg, std::uint64_t seed, MatchObserver* 
     const int i = RobotIndex(s.id);
     goto_target[i] = s.goto_target;
     goto_motion[i] = motion(
+        s.id.team,
         s.controller ? *s.controller
                      : (s.id.team == TeamColor::kYellow ? o.yellow_controller : o.blue_controller));
   }
@@ -411,6 +423,14 @@ MatchResult RunMatch(const MatchConfig& cfg, std::uint64_t seed, MatchObserver* 
     res.vision.window_hit_rate = vision_mode ? static_cast<double>(window_hits) / processed : 0.0;
   }
   res.predictor_mm = Summarize(pred_err);
+  if (cfg.collect_rule_stats) {
+    for (int team = 0; team < 2; ++team) {
+      const auto it = motions.find({team, ControllerKind::kFuzzy});
+      if (it == motions.end()) continue;
+      const auto* f = dynamic_cast<const controller::FuzzyController*>(it->second.get());
+      if (f) res.rule_stats[team] = f->RuleShares();
+    }
+  }
   res.final_hash = Hash(w);
   Timing& tm = res.timing;
   tm.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

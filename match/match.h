@@ -27,14 +27,14 @@ enum SeedStream : std::uint64_t {
 /// Every module's configuration for one match, consistent with each other
 /// (one field geometry, one period). Build with BuildMatchConfig.
 struct MatchConfig {
-  MatchOptions options;                       ///< match-level options
-  sim::SimConfig sim;                         ///< physics and referee
-  camera::CameraConfig camera;                ///< renderer (vision mode)
-  vision::VisionConfig vision;                ///< vision pipeline (vision mode)
-  predict::PredictorConfig predictor;         ///< ball predictor
-  controller::StrategyConfig strategy;        ///< both teams' strategy
-  controller::MotionLimits limits;            ///< motion controller limits
-  std::optional<controller::RuleBase> rules;  ///< fuzzy rule base (unset = the shipped one)
+  MatchOptions options;                 ///< match-level options
+  sim::SimConfig sim;                   ///< physics and referee
+  camera::CameraConfig camera;          ///< renderer (vision mode)
+  vision::VisionConfig vision;          ///< vision pipeline (vision mode)
+  predict::PredictorConfig predictor;   ///< ball predictor
+  controller::StrategyConfig strategy;  ///< both teams' strategy
+  controller::MotionLimits limits;      ///< motion controller limits
+  bool collect_rule_stats = false;      ///< fill MatchResult::rule_stats (fuzzy teams)
 };
 
 /// Defaults of every module with the options applied (camera overrides,

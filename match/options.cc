@@ -29,6 +29,7 @@ void Validate(const MatchOptions& o) {
   if (o.forecast_steps < 0 || o.forecast_steps > 1000) {
     throw std::invalid_argument("forecast_steps must be 0..1000");
   }
+  for (const auto& s : o.settings) s.gains.Validate();
   for (const auto& r : o.initial.robots) {
     if (r.id.id < 0 || r.id.id >= kRobotsPerTeam)
       throw std::invalid_argument("robot id out of range");

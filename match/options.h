@@ -2,6 +2,7 @@
 // Match options as plain data: what a scenario or config file can set.
 // BuildMatchConfig (match/match.h) turns them into the modules' configs.
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -65,6 +66,12 @@ struct InitialState {
   std::optional<BallState> ball;                ///< ball placement (overrides the kickoff one)
 };
 
+/// One team's motion-controller settings beyond the controller's kind.
+struct ControllerSettings {
+  controller::MotionGains gains;              ///< the paper's by default
+  std::optional<controller::RuleBase> rules;  ///< fuzzy rule base (unset = the shipped one)
+};
+
 /// Everything a match needs that is not a module default.
 struct MatchOptions {
   Mode mode = Mode::kVision;                                       ///< observation source
@@ -75,15 +82,17 @@ struct MatchOptions {
   /// team's, while it keeps goal or clears (unset = the team's controller).
   std::optional<ControllerKind> yellow_keeper_controller;
   std::optional<ControllerKind> blue_keeper_controller;  ///< as yellow_keeper_controller
-  int period_ms = 35;                                    ///< control / camera period T (ticks)
-  int latency_ms = 35;                                   ///< actuation latency (default one frame)
-  PredictorKind predictor = PredictorKind::kKalman;      ///< ball filter
-  CalibModel calib_model = CalibModel::kCamera;          ///< image -> world model
-  CameraOverrides camera;                                ///< renderer overrides (vision mode)
-  TruthNoise truth_noise;                                ///< truth-mode noise
-  bool referee = true;                                   ///< goals, kickoff, free ball
-  bool two_halves = true;                                ///< halves of duration/2
-  bool switch_sides_at_half = false;                     ///< teams swap goals at half time
+  /// Gains and rule base per team colour (yellow, blue): what `tune` changes.
+  std::array<ControllerSettings, 2> settings;
+  int period_ms = 35;                                ///< control / camera period T (ticks)
+  int latency_ms = 35;                               ///< actuation latency (default one frame)
+  PredictorKind predictor = PredictorKind::kKalman;  ///< ball filter
+  CalibModel calib_model = CalibModel::kCamera;      ///< image -> world model
+  CameraOverrides camera;                            ///< renderer overrides (vision mode)
+  TruthNoise truth_noise;                            ///< truth-mode noise
+  bool referee = true;                               ///< goals, kickoff, free ball
+  bool two_halves = true;                            ///< halves of duration/2
+  bool switch_sides_at_half = false;                 ///< teams swap goals at half time
   std::optional<double> stuck_s;    ///< free ball after the ball is stuck this long
   bool yellow_defends_left = true;  ///< yellow's goal is at x < 0
   int forecast_steps = 30;          ///< ball forecast points per observation

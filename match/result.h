@@ -2,12 +2,14 @@
 // Per-match results as plain data (their JSON form is io/record.h).
 // Everything except `timing` is a pure function of the configuration and the seed.
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "common/types.h"
+#include "controller/fuzzy.h"
 #include "match/options.h"
 
 namespace sb::match {
@@ -76,7 +78,10 @@ struct MatchResult {
   ErrorStats predictor_mm;               ///< predicted ball (at now + latency) vs truth then
   std::vector<GoalEvent> goals;          ///< every goal
   std::uint64_t final_hash = 0;          ///< Hash() of the final world state
-  Timing timing;                         ///< wall-clock figures (not deterministic)
+  /// Per team colour (yellow, blue): each fuzzy rule's activation share over the match
+  /// (only when MatchConfig::collect_rule_stats; empty for a proportional team).
+  std::array<std::vector<controller::RuleShare>, 2> rule_stats;
+  Timing timing;  ///< wall-clock figures (not deterministic)
 };
 
 }  // namespace sb::match

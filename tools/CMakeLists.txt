@@ -7,5 +7,7 @@ add_executable(soccerbench
   cmd_match.cc
   cmd_scenario.cc
   cmd_bench.cc
+  cmd_tune.cc
+  controller_args.cc
 )
 target_link_libraries(soccerbench PRIVATE sb::match sb::io sb::bench sb::report CLI11::CLI11)

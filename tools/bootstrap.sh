@@ -18,7 +18,7 @@ packages=(
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
   libopencv-videoio-dev libopencv-calib3d-dev
   libosmesa6-dev libfuzzylite-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
-  libgtest-dev libgmock-dev libbenchmark-dev parallel python3
+  libgtest-dev libgmock-dev libbenchmark-dev parallel python3 libnlopt-cxx-dev
 )
 
 install_missing() {

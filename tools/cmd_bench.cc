@@ -8,6 +8,7 @@
 
 #include "bench/bench.h"
 #include "bench/drill.h"
+#include "bench/posture.h"
 #include "bench/summary.h"
 #include "bench/sweep.h"
 #include "io/files.h"
@@ -15,11 +16,12 @@
 #include "io/scenario_io.h"
 #include "report/interval_plot.h"
 #include "tools/commands.h"
+#include "tools/controller_args.h"
 
 namespace sb::tools {
 namespace {
 
-enum class DrillKind { kShoot };
+enum class DrillKind { kShoot, kPosture };
 
 struct BenchArgs {
   match::MatchOptions cli;  // values given on the command line
@@ -28,6 +30,7 @@ struct BenchArgs {
   std::string out, shard, sweep, plot, config;
   DrillKind drill = DrillKind::kShoot;
   bool json = false, resume = false;
+  bench::Plant plant = bench::Plant::kDynamic;
   int trials = 50;
   double time_limit_s = 8.0;
 };
@@ -64,8 +67,8 @@ void Refuse(bool bad, const std::string& what) {
 
 template <>
 struct sb::ChoiceTable<sb::tools::DrillKind> {
-  static constexpr std::array<std::pair<tools::DrillKind, const char*>, 1> kNames{
-      {{tools::DrillKind::kShoot, "shoot"}}};
+  static constexpr std::array<std::pair<tools::DrillKind, const char*>, 2> kNames{
+      {{tools::DrillKind::kShoot, "shoot"}, {tools::DrillKind::kPosture, "posture"}}};
 };
 
 namespace sb::tools {
@@ -99,6 +102,9 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
   auto* o_limit =
       c->add_option("--time-limit", a->time_limit_s, "drill: seconds to score (default 8)")
           ->check(CLI::Range(0.1, 600.0));
+  auto* o_plant = AddChoiceOption(c, "--plant", &a->plant, "posture drill: where the robot moves");
+  auto ctl = std::make_shared<ControllerArgs>();
+  AddControllerOptions(c, ctl.get());
   auto* o_sweep =
       c->add_option("--sweep", a->sweep, "noise=0,1,2,4 or latency=35,70,...: goal rate per value");
   auto* o_plot = c->add_option("--plot", a->plot, "sweep: PNG plot");
@@ -113,6 +119,8 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
              "--trials and --time-limit apply to --drill only");
       Refuse(!sweep && o_plot->count(), "--plot applies to --sweep only");
       Refuse(o_resume->count() && !o_out->count(), "--resume needs --out FILE");
+      Refuse(o_plant->count() && !(drill && a->drill == DrillKind::kPosture),
+             "--plant applies to --drill posture only");
       bench::BenchOptions b;
       // Options given on the command line win over the config file.
       if (!a->config.empty()) {
@@ -134,7 +142,54 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
       b.jobs = a->jobs;
       b.seed = a->seed;
       if (!a->shard.empty()) std::tie(b.shard_index, b.shard_count) = bench::ParseShard(a->shard);
+      ApplyControllerOptions(*ctl, o_home->count() > 0, o_away->count() > 0, &b.match);
       match::Validate(b.match);
+
+      // Drills compare the home and the away controller (with their gains and rules).
+      std::vector<bench::DrillEntry> entries = {
+          {ChoiceName(b.match.yellow_controller), b.match.yellow_controller, b.match.settings[0]},
+          {ChoiceName(b.match.blue_controller), b.match.blue_controller, b.match.settings[1]}};
+      if (entries[0].label == entries[1].label) {
+        entries[0].label = "home-" + entries[0].label;
+        entries[1].label = "away-" + entries[1].label;
+      }
+      if (drill && a->drill == DrillKind::kPosture) {
+        bench::PostureOptions d;
+        d.plant = a->plant;
+        d.trials = a->trials;
+        d.jobs = a->jobs;
+        d.seed = b.seed;
+        if (o_limit->count()) d.time_limit_s = a->time_limit_s;
+        d.entries = entries;
+        d.base = b.match;
+        const nlohmann::ordered_json j = bench::PostureJson(d, bench::RunPostureDrill(d));
+        if (!a->out.empty()) io::WriteFileAtomic(a->out, j.dump(2) + "\n");
+        if (a->json) {
+          std::cout << j.dump(2) << "\n";
+        } else {
+          std::printf("posture drill, %s plant, %d trials, %.1f s limit\n", ChoiceName(d.plant),
+                      d.trials, d.time_limit_s);
+          for (const auto& e : d.entries) {
+            const auto& x = j[e.label];
+            std::printf(
+                "  %-16s time to posture p50 %.2f s (95 %% %.2f .. %.2f), p90 %.2f s, "
+                "success %.1f %%, final error p90 %.1f mm / %.1f deg\n",
+                e.label.c_str(), x["time_to_posture_s"]["p50"].get<double>(),
+                x["time_to_posture_s"]["p50_ci"][0].get<double>(),
+                x["time_to_posture_s"]["p50_ci"][1].get<double>(),
+                x["time_to_posture_s"]["p90"].get<double>(),
+                100.0 * x["success_rate"].get<double>(),
+                x["final_position_error_mm"]["p90"].get<double>(),
+                x["final_heading_error_deg"]["p90"].get<double>());
+          }
+          const auto& pd = j["paired_difference_s"];
+          std::printf("  paired difference (%s - %s): %+.3f s (95 %% %+.3f .. %+.3f)\n",
+                      pd["first"].get<std::string>().c_str(),
+                      pd["second"].get<std::string>().c_str(), pd["mean"].get<double>(),
+                      pd["ci"][0].get<double>(), pd["ci"][1].get<double>());
+        }
+        return 0;
+      }
 
       if (drill) {
         bench::DrillOptions d;
@@ -144,10 +199,7 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
         d.seed = b.seed;
         d.time_limit_s = a->time_limit_s;
         d.base = b.match;
-        d.controllers = {b.match.yellow_controller};
-        if (b.match.blue_controller != b.match.yellow_controller) {
-          d.controllers.push_back(b.match.blue_controller);
-        }
+        d.entries = entries;
         const auto res = bench::RunDrill(d);
         const nlohmann::ordered_json j = bench::DrillJson(res);
         if (!a->out.empty()) io::WriteFileAtomic(a->out, j.dump(2) + "\n");
@@ -158,8 +210,8 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
             std::printf(
                 "drill shoot %-12s %d/%d goals within %.1f s: %.1f %% (Wilson 95 %% %.1f .. "
                 "%.1f)\n",
-                ChoiceName(r.controller), r.goals, r.trials, d.time_limit_s,
-                100.0 * r.rate.estimate, 100.0 * r.rate.lo, 100.0 * r.rate.hi);
+                r.label.c_str(), r.goals, r.trials, d.time_limit_s, 100.0 * r.rate.estimate,
+                100.0 * r.rate.lo, 100.0 * r.rate.hi);
           }
           if (j.contains("paired_difference")) {
             std::cout << "paired difference (first - second): " << j["paired_difference"].dump()

@@ -1,5 +1,6 @@
 // `soccerbench match`: one match, JSON or human summary, optional trajectory
 // log, orbit plot and video.
+#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -14,6 +15,7 @@
 #include "report/trajectory.h"
 #include "report/video.h"
 #include "tools/commands.h"
+#include "tools/controller_args.h"
 
 namespace sb::tools {
 namespace {
@@ -21,7 +23,7 @@ namespace {
 struct MatchArgs {
   match::MatchOptions opt;  // defaults, overwritten by the options given
   std::uint64_t seed = 1;
-  bool json = false;
+  bool json = false, rule_stats = false;
   std::string log, plot, record, config, plot_range, record_range;
 };
 
@@ -65,6 +67,10 @@ void AddMatchCommand(CLI::App& app, Handler* run) {
   c->add_option("--record", a->record, "video of the frames with overlay (.avi MJPG, .mp4)");
   c->add_option("--record-range", a->record_range, "record only t0:t1 seconds");
   c->add_option("--config", a->config, "YAML match config (scenario schema, no expect)");
+  auto ctl = std::make_shared<ControllerArgs>();
+  AddControllerOptions(c, ctl.get());
+  c->add_flag("--rule-stats", a->rule_stats,
+              "report each fuzzy rule's share of the activation (JSON: rule_stats)");
   c->callback([=] {
     *run = [=]() -> int {
       match::MatchOptions opt = a->opt;
@@ -84,7 +90,9 @@ void AddMatchCommand(CLI::App& app, Handler* run) {
       if (o_lat->count()) opt.latency_ms = cli->latency_ms;
       if (o_pred->count()) opt.predictor = cli->predictor;
       if (o_cal->count()) opt.calib_model = cli->calib_model;
-      const match::MatchConfig cfg = match::BuildMatchConfig(opt);
+      ApplyControllerOptions(*ctl, o_home->count() > 0, o_away->count() > 0, &opt);
+      match::MatchConfig cfg = match::BuildMatchConfig(opt);
+      cfg.collect_rule_stats = a->rule_stats;
 
       const auto [t0, t1] = ParseRange(a->plot_range, "--plot-range");
       const auto [r0, r1] = ParseRange(a->record_range, "--record-range");
@@ -123,6 +131,14 @@ void AddMatchCommand(CLI::App& app, Handler* run) {
         std::cout << io::ToJson(rec).dump(2) << "\n";
       } else {
         std::cout << io::HumanSummary(r);
+        for (int team = 0; team < 2; ++team) {
+          if (r.rule_stats[team].empty()) continue;
+          std::cout << "  rule activation shares (" << TeamName(static_cast<TeamColor>(team))
+                    << "):\n";
+          for (const auto& s : r.rule_stats[team]) {
+            std::printf("    %6.2f %%  %s\n", 100.0 * s.activation_share, s.rule.c_str());
+          }
+        }
       }
       return 0;
     };

@@ -46,5 +46,7 @@ void AddMatchCommand(CLI::App& app, Handler* run);
 void AddScenarioCommand(CLI::App& app, Handler* run);
 /// Adds `soccerbench bench` and `soccerbench merge`.
 void AddBenchCommands(CLI::App& app, Handler* run);
+/// Adds `soccerbench tune`.
+void AddTuneCommand(CLI::App& app, Handler* run);
 
 }  // namespace sb::tools

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   sb::tools::AddMatchCommand(app, &run);
   sb::tools::AddScenarioCommand(app, &run);
   sb::tools::AddBenchCommands(app, &run);
+  sb::tools::AddTuneCommand(app, &run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

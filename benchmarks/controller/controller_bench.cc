@@ -6,9 +6,10 @@
 #include <vector>
 
 #include "common/rng.h"
+#include "common/stats.h"
+#include "controller/kinematic.h"
 #include "controller/motion.h"
 #include "controller/strategy.h"
-#include "tests/controller/kinematic.h"
 
 namespace sb::controller {
 namespace {
@@ -67,14 +68,14 @@ BENCHMARK(BM_TeamStrategyUpdate);
 void BM_TimeToPosture(benchmark::State& state, const std::string& name) {
   const auto c =
       MakeMotionController(ParseChoice<ControllerKind>(name, "controller"), MotionLimits{});
-  const auto starts = testing::RandomStarts(1000, 20261213);
+  const auto starts = RandomStarts(1000, 20261213);
   std::vector<double> times;
   int reached = 0;
   for (auto _ : state) {
     times.clear();
     reached = 0;
     for (const auto& s : starts) {
-      const auto r = testing::RunToPosture(*c, s.start, s.target);
+      const auto r = RunToPosture(*c, s.start, s.target);
       if (r.reached) {
         ++reached;
         times.push_back(r.time_s);
@@ -82,9 +83,9 @@ void BM_TimeToPosture(benchmark::State& state, const std::string& name) {
     }
   }
   state.counters["reached"] = reached;
-  state.counters["median_s"] = testing::Quantile(times, 0.5);
-  state.counters["p90_s"] = testing::Quantile(times, 0.9);
-  state.counters["max_s"] = testing::Quantile(times, 1.0);
+  state.counters["median_s"] = Quantile(times, 0.5);
+  state.counters["p90_s"] = Quantile(times, 0.9);
+  state.counters["max_s"] = Quantile(times, 1.0);
 }
 BENCHMARK_CAPTURE(BM_TimeToPosture, fuzzy, std::string("fuzzy"))
     ->Iterations(1)

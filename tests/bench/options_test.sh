@@ -28,6 +28,8 @@ refused "--matches does not apply to --drill" --drill shoot --matches 4
 refused "--resume needs --out FILE" --resume
 refused "--resume applies to the goal-rate bench only" --drill shoot --resume --out x.json
 refused "'pid' is not fuzzy | proportional" --home pid
+refused "--plant applies to --drill posture only" --drill shoot --plant kinematic
+refused "--plant applies to --drill posture only" --plant kinematic
 refused "'video' is not vision | truth" --mode video
 # The config file's seed: is the base seed unless --seed is given.
 printf 'duration_s: 3\nseed: 5\n' > "$dir/cfg.yaml"  # no mode: the bench's default, truth
@@ -38,4 +40,24 @@ diff "$dir/a.json" "$dir/b.json"
 ! diff -q "$dir/a.json" "$dir/c.json" > /dev/null
 grep -q '"base_seed":5' "$dir/a.jsonl"
 grep -q '"config_hash":"0x' "$dir/a.jsonl"
+# Controller files and rule bases reach the drills; bad ones are refused up front.
+printf 'controller: proportional\ngains: {k_d: 0.425}\n' > "$dir/slow.yaml"
+"$bin" bench --drill posture --plant kinematic --trials 10 --json > "$dir/p1.json"
+"$bin" bench --drill posture --plant kinematic --trials 10 --away-config "$dir/slow.yaml" --json > "$dir/p2.json"
+python3 - "$dir/p1.json" "$dir/p2.json" <<'PY'
+import json, sys
+a, b = (json.load(open(f)) for f in sys.argv[1:3])
+for k in ("fuzzy", "proportional", "paired_difference_s"):
+    assert k in a, k
+assert a["plant"] == "kinematic"
+# Half the distance gain: the proportional side is slower, the fuzzy side unchanged.
+assert b["proportional"]["time_to_posture_s"]["p50"] > a["proportional"]["time_to_posture_s"]["p50"] + 0.5
+assert b["fuzzy"] == a["fuzzy"]
+PY
+refused "--home fuzzy contradicts" --home fuzzy --home-config "$dir/slow.yaml" --matches 2
+printf 'controller: fuzzy\ngains: {k_d: -1}\n' > "$dir/bad.yaml"
+refused "bad.yaml:2: gains:" --home-config "$dir/bad.yaml"
+printf 'Engine: broken\n' > "$dir/broken.fll"
+refused "broken.fll" --fll "$dir/broken.fll"
+refused "--fll: no fuzzy side" --home proportional --fll "$dir/broken.fll"
 echo "bench options: ok"

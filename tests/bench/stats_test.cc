@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "common/rng.h"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -89,6 +91,26 @@ TEST(StatsTest, WinDrawLossAndQuantile) {
   EXPECT_DOUBLE_EQ(Quantile({1, 2, 3, 4, 5}, 0.5), 3.0);
   EXPECT_DOUBLE_EQ(Quantile({1, 2, 3, 4, 5}, 0.95), 4.8);
   EXPECT_DOUBLE_EQ(Quantile({}, 0.5), 0.0);
+}
+
+TEST(StatsTest, QuantileIntervalUsesTheBinomialOrderStatistics) {
+  std::vector<double> x;
+  for (int i = 1; i <= 100; ++i) x.push_back(i);
+  const Interval m = QuantileInterval(x, 0.5);
+  EXPECT_DOUBLE_EQ(m.estimate, 50.5);
+  EXPECT_DOUBLE_EQ(m.lo, 40.0);  // the classic ranks 40 and 61 for n = 100
+  EXPECT_DOUBLE_EQ(m.hi, 61.0);
+  // Coverage: the true median of U(0, 1) falls inside about 95 % of the time.
+  Rng rng(7);
+  int in = 0;
+  for (int rep = 0; rep < 2000; ++rep) {
+    std::vector<double> u(200);
+    for (double& v : u) v = Uniform(rng, 0.0, 1.0);
+    const Interval c = QuantileInterval(u, 0.5);
+    in += c.lo <= 0.5 && 0.5 <= c.hi ? 1 : 0;
+  }
+  EXPECT_NEAR(in / 2000.0, 0.95, 0.02);
+  EXPECT_THROW(QuantileInterval({}, 0.5), std::invalid_argument);
 }
 
 }  // namespace

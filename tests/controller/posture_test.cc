@@ -4,17 +4,12 @@
 #include <cstdio>
 #include <vector>
 
+#include "common/stats.h"
+#include "controller/kinematic.h"
 #include "controller/motion.h"
-#include "tests/controller/kinematic.h"
 
 namespace sb::controller {
 namespace {
-
-using testing::KinematicConfig;
-using testing::PostureRun;
-using testing::Quantile;
-using testing::RandomStarts;
-using testing::RunToPosture;
 
 constexpr int kStarts = 1000;
 constexpr std::uint64_t kSeed = 20261213;

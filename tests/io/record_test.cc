@@ -78,6 +78,12 @@ TEST(RecordTest, EveryRunInputChangesTheRunObject) {
       {"camera.tilt_deg", [](MatchOptions& o) { o.camera.tilt_deg = 10.0; }},
       {"truth_noise.pos_sigma_m", [](MatchOptions& o) { o.truth_noise.pos_sigma_m = 0.004; }},
       {"referee.two_halves", [](MatchOptions& o) { o.two_halves = false; }},
+      {"controllers.home.k_d", [](MatchOptions& o) { o.settings[0].gains.k_d = 1.0; }},
+      {"controllers.away.k_a_turn", [](MatchOptions& o) { o.settings[1].gains.k_a_turn = 0.3; }},
+      {"controllers.home.rules_hash",
+       [](MatchOptions& o) {
+         o.settings[0].rules = controller::RuleBase{"x", "'x'", false};
+       }},
   };
   for (const auto& [name, edit] : edits) {
     MatchOptions o;

@@ -142,6 +142,29 @@ TEST(MatchLoopTest, EachHalfIsKickedOffByTheOtherTeam) {
   EXPECT_EQ(RunMatch(BuildMatchConfig(Truth(1.0)), 2).half_kickoffs.size(), 1u);
 }
 
+TEST(MatchLoopTest, RuleStatsGiveEachFuzzyRulesShareOfTheActivation) {
+  MatchOptions o = Truth(30.0);
+  MatchConfig c = BuildMatchConfig(o);
+  EXPECT_TRUE(RunMatch(c, 3).rule_stats[0].empty());  // only when asked for
+  c.collect_rule_stats = true;
+  const MatchResult r = RunMatch(c, 3);
+  ASSERT_EQ(r.rule_stats[0].size(), 26u);  // yellow: fuzzy
+  EXPECT_TRUE(r.rule_stats[1].empty());    // blue: proportional, no rules
+  double sum = 0.0;
+  int fired = 0;
+  for (const auto& s : r.rule_stats[0]) {
+    sum += s.activation_share;
+    fired += s.activation_share > 0 ? 1 : 0;
+  }
+  EXPECT_NEAR(sum, 1.0, 1e-9);
+  EXPECT_GE(fired, 20);  // 30 s of play: nearly every rule (a 5-minute match: all 26)
+  EXPECT_EQ(r.rule_stats[0][0].rule.rfind("if distance is Near", 0), 0u);
+  const io::json j = io::ToJson({{}, r});
+  ASSERT_TRUE(j.contains("rule_stats"));
+  EXPECT_EQ(j["rule_stats"]["yellow"].size(), 26u);
+  EXPECT_FALSE(j["rule_stats"].contains("blue"));
+}
+
 TEST(MatchLoopTest, TruthModeNoiseShowsInTheMeasurementError) {
   MatchOptions o = Truth(2.0);
   o.truth_noise.pos_sigma_m = 0.003;

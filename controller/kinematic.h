@@ -1,6 +1,7 @@
 #pragma once
-// Test/benchmark helper: an ideal differential-drive robot (the paper's eq. (1)) closed
-// around a MotionController with the paper's sample-and-hold period.
+// The paper's kinematic model, eq. (1): an ideal differential-drive robot (no lag, no
+// slip) closed around a MotionController with the paper's sample-and-hold period. The
+// reference plant of the controller tests, benchmarks and the posture drill.
 
 #include <algorithm>
 #include <cmath>
@@ -12,7 +13,7 @@
 #include "common/types.h"
 #include "controller/motion.h"
 
-namespace sb::controller::testing {
+namespace sb::controller {
 
 /// Loop settings.
 struct KinematicConfig {
@@ -106,14 +107,4 @@ inline std::vector<StartTarget> RandomStarts(int n, std::uint64_t seed) {
   return out;
 }
 
-/// p-quantile (0..1) of a sample (copied and sorted).
-inline double Quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const double pos = q * static_cast<double>(v.size() - 1);
-  const auto i = static_cast<std::size_t>(pos);
-  const double f = pos - static_cast<double>(i);
-  return i + 1 < v.size() ? v[i] * (1.0 - f) + v[i + 1] * f : v[i];
-}
-
-}  // namespace sb::controller::testing
+}  // namespace sb::controller

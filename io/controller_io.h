@@ -1,0 +1,28 @@
+#pragma once
+// Controller files: a motion controller's kind, gains and (fuzzy) rule base, as
+// `tune` writes them and `match --home-config` / `bench --home-config` read them:
+//
+//   controller: fuzzy
+//   gains: {k_d: 0.85, k_a: 0.12, k_a_turn: 0.2}   # paper units; absent keys: the paper's
+//   fll: fuzzy-tuned.fll                            # optional, relative to this file
+
+#include <string>
+
+#include "match/options.h"
+
+namespace sb::io {
+
+/// The contents of a controller file.
+struct ControllerFile {
+  match::ControllerKind kind = match::ControllerKind::kFuzzy;  ///< which controller
+  match::ControllerSettings settings;                          ///< gains, rule base
+  std::string fll_path;  ///< the rule base's file as written in it ("" = the shipped one)
+};
+
+/// Reads a controller file (and its rule base); throws ConfigError "file:line: key: ...".
+ControllerFile LoadControllerFile(const std::string& path);
+
+/// The YAML text of a controller file; `fll_path` is written as given.
+std::string ControllerFileYaml(const ControllerFile& f, const std::string& comment = "");
+
+}  // namespace sb::io

@@ -1,0 +1,117 @@
+// `soccerbench tune`: NLopt BOBYQA over one controller's parameters on training
+// seeds, scored on held-out seeds; writes a controller file (and, for the fuzzy
+// controller, its reshaped rule base) that `match` and `bench` load.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include <unistd.h>
+
+#include "bench/tune.h"
+#include "io/controller_io.h"
+#include "io/files.h"
+#include "tools/commands.h"
+
+namespace sb::tools {
+namespace {
+
+struct TuneArgs {
+  bench::TuneOptions t;
+  std::string out;
+  bool json = false;
+};
+
+}  // namespace
+
+void AddTuneCommand(CLI::App& app, Handler* run) {
+  auto a = std::make_shared<TuneArgs>();
+  a->t.base.mode = match::Mode::kTruth;
+  a->t.base.duration_s = 60.0;  // goals objective: one-minute matches
+  CLI::App* c = app.add_subcommand(
+      "tune", "Optimise one controller's parameters (NLopt BOBYQA) with a fixed budget");
+  AddChoiceOption(c, "--controller", &a->t.kind, "the controller to tune")->required();
+  AddChoiceOption(c, "--objective", &a->t.objective, "what is minimised");
+  AddChoiceOption(c, "--plant", &a->t.plant, "posture objective: where the robot moves");
+  c->add_option("--budget", a->t.budget, "objective evaluations (default 200), the same for both")
+      ->check(CLI::Range(1, 100000));
+  c->add_option("--jobs", a->t.jobs, "threads for one evaluation's trials (default 1)")
+      ->check(CLI::Range(1, 256));
+  c->add_option("--seed", a->t.seed, "base seed: training and held-out seeds derive from it");
+  c->add_option("--train-trials", a->t.train_trials, "trials (matches) per evaluation (default 40)")
+      ->check(CLI::Range(1, 100000));
+  c->add_option("--test-trials", a->t.test_trials, "held-out trials (matches) (default 200)")
+      ->check(CLI::Range(1, 100000));
+  c->add_option("--out", a->out, "controller file to write (YAML; fuzzy: also <stem>.fll)")
+      ->required();
+  c->add_flag("--json", a->json, "print the result as JSON");
+  c->callback([=] {
+    *run = [=]() -> int {
+      // Check the output before a long run: its folder must exist.
+      const std::filesystem::path out(a->out);
+      const std::filesystem::path dir = out.has_parent_path() ? out.parent_path() : ".";
+      if (!std::filesystem::is_directory(dir)) {
+        throw io::ConfigError(a->out + ": folder " + dir.string() + " does not exist");
+      }
+      const bool tty = ::isatty(2) != 0;
+      const auto t0 = std::chrono::steady_clock::now();
+      const bench::TuneResult r = bench::RunTune(a->t, [&](int k, double y, double best) {
+        if (!tty) return;
+        const double el =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        std::fprintf(stderr,
+                     "\r[%d/%d] evaluations  last %.4f  best %.4f  %.0f s, eta %.0f s\033[K", k,
+                     a->t.budget, y, best, el, el * (a->t.budget - k) / k);
+      });
+      if (tty) std::fprintf(stderr, "\n");
+      io::ControllerFile f;
+      f.kind = a->t.kind;
+      f.settings = r.settings;
+      if (r.settings.rules) {
+        const std::filesystem::path fll = out.parent_path() / (out.stem().string() + ".fll");
+        io::WriteFileAtomic(fll.string(), r.settings.rules->text);
+        f.fll_path = fll.filename().string();
+      }
+      std::string comment = std::string("soccerbench tune --controller ") + ChoiceName(a->t.kind) +
+                            " --objective " + ChoiceName(a->t.objective) + " --budget " +
+                            std::to_string(a->t.budget) + " --seed " + std::to_string(a->t.seed);
+      char buf[256];
+      std::snprintf(buf, sizeof buf,
+                    "\nobjective on held-out seeds: paper %.4f, tuned %.4f (%d evaluations, %s)",
+                    r.test_start, r.test_best, r.evaluations, r.stop_reason.c_str());
+      comment += buf;
+      io::WriteFileAtomic(a->out, io::ControllerFileYaml(f, comment));
+      nlohmann::ordered_json j = {{"controller", ChoiceName(a->t.kind)},
+                                  {"objective", ChoiceName(a->t.objective)},
+                                  {"budget", a->t.budget},
+                                  {"evaluations", r.evaluations},
+                                  {"stop", r.stop_reason}};
+      for (std::size_t i = 0; i < r.parameters.size(); ++i) {
+        j["parameters"][r.parameters[i].name] = {
+            {"paper", r.parameters[i].start},
+            {"tuned", r.best[i]},
+            {"bounds", {r.parameters[i].lo, r.parameters[i].hi}}};
+      }
+      j["train"] = {{"paper", r.train_start}, {"tuned", r.train_best}};
+      j["held_out"] = {{"paper", r.test_start}, {"tuned", r.test_best}};
+      j["out"] = a->out;
+      if (a->json) {
+        std::cout << j.dump(2) << "\n";
+      } else {
+        std::printf("tuned %s for %s: %d evaluations (%s)\n", ChoiceName(a->t.kind),
+                    ChoiceName(a->t.objective), r.evaluations, r.stop_reason.c_str());
+        for (std::size_t i = 0; i < r.parameters.size(); ++i) {
+          std::printf("  %-18s paper %8.4f -> tuned %8.4f\n", r.parameters[i].name.c_str(),
+                      r.parameters[i].start, r.best[i]);
+        }
+        std::printf("  objective, training seeds: %.4f -> %.4f; held-out seeds: %.4f -> %.4f\n",
+                    r.train_start, r.train_best, r.test_start, r.test_best);
+        std::printf("  wrote %s\n", a->out.c_str());
+      }
+      return 0;
+    };
+  });
+}
+
+}  // namespace sb::tools
