@@ -9,8 +9,8 @@ namespace sb::controller {
 
 /// Membership breakpoints (the paper's units: cm, degrees).
 struct FuzzyShape {
-  double near_full_cm = 1.00;      ///< Near = 1 at and below this distance
-  double far_full_cm = 1.05;       ///< Far = 1 at and above this distance
+  double near_full_cm = 1.70;      ///< Near = 1 at and below this distance (the shipped step)
+  double far_full_cm = 1.75;       ///< Far = 1 at and above this distance
   double theta_r_side_deg = 90.0;  ///< theta_r's N90 / P90 peaks (N180..P180 keep summing to 1)
   double theta_t_side_deg = 90.0;  ///< theta_t's N90 / P90 peaks
   /// Throws std::invalid_argument naming the field unless 0 <= near < far and 0 < side < 180.

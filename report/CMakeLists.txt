@@ -1,6 +1,7 @@
 # sb::report: pictures: orbit plots (the paper's Figure 5), interval plots
 # (sweeps), match videos, trajectory CSV logs.
 add_library(sb_report
+  ecdf_plot.cc
   interval_plot.cc
   trajectory.cc
   video.cc

@@ -14,6 +14,7 @@
 #include "io/files.h"
 #include "io/record.h"
 #include "io/scenario_io.h"
+#include "report/ecdf_plot.h"
 #include "report/interval_plot.h"
 #include "tools/commands.h"
 #include "tools/controller_args.h"
@@ -117,7 +118,8 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
       Refuse(drill && o_matches->count(), "--matches does not apply to --drill (use --trials)");
       Refuse(!drill && (o_trials->count() || o_limit->count()),
              "--trials and --time-limit apply to --drill only");
-      Refuse(!sweep && o_plot->count(), "--plot applies to --sweep only");
+      Refuse(!(sweep || (drill && a->drill == DrillKind::kPosture)) && o_plot->count(),
+             "--plot applies to --sweep and --drill posture only");
       Refuse(o_resume->count() && !o_out->count(), "--resume needs --out FILE");
       Refuse(o_plant->count() && !(drill && a->drill == DrillKind::kPosture),
              "--plant applies to --drill posture only");
@@ -162,7 +164,32 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
         if (o_limit->count()) d.time_limit_s = a->time_limit_s;
         d.entries = entries;
         d.base = b.match;
-        const nlohmann::ordered_json j = bench::PostureJson(d, bench::RunPostureDrill(d));
+        // With controller files, the plot also shows the paper's gains, dashed.
+        const bool with_paper =
+            !a->plot.empty() &&
+            (!ctl->home_config.empty() || !ctl->away_config.empty() || !ctl->fll.empty());
+        if (with_paper) {
+          for (auto& e : d.entries) e.label += "-tuned";
+          for (auto e : bench::PaperEntries()) {
+            e.label += "-paper";
+            d.entries.push_back(e);
+          }
+        }
+        const auto trials = bench::RunPostureDrill(d);
+        const nlohmann::ordered_json j = bench::PostureJson(d, trials);
+        if (!a->plot.empty()) {
+          std::vector<report::EcdfSeries> series;
+          for (std::size_t e = 0; e < d.entries.size(); ++e) {
+            report::EcdfSeries s{d.entries[e].label, {}, e >= 2};
+            for (const auto& t : trials[e])
+              s.values.push_back(t.reached ? t.time_s : d.time_limit_s);
+            series.push_back(s);
+          }
+          io::WriteImage(a->plot, report::DrawEcdfPlot(series,
+                                                       std::string("time to posture (s), ") +
+                                                           ChoiceName(d.plant) + " plant",
+                                                       d.time_limit_s));
+        }
         if (!a->out.empty()) io::WriteFileAtomic(a->out, j.dump(2) + "\n");
         if (a->json) {
           std::cout << j.dump(2) << "\n";

@@ -23,7 +23,8 @@ refused "--shard applies to the goal-rate bench only" --sweep latency=0,35 --sha
 refused "--drill and --sweep: choose one" --drill shoot --sweep latency=0
 refused "--trials and --time-limit apply to --drill only" --trials 5
 refused "--trials and --time-limit apply to --drill only" --time-limit 3
-refused "--plot applies to --sweep only" --plot x.png
+refused "--plot applies to --sweep and --drill posture only" --plot x.png
+refused "--plot applies to --sweep and --drill posture only" --drill shoot --plot x.png
 refused "--matches does not apply to --drill" --drill shoot --matches 4
 refused "--resume needs --out FILE" --resume
 refused "--resume applies to the goal-rate bench only" --drill shoot --resume --out x.json
@@ -54,6 +55,10 @@ assert a["plant"] == "kinematic"
 assert b["proportional"]["time_to_posture_s"]["p50"] > a["proportional"]["time_to_posture_s"]["p50"] + 0.5
 assert b["fuzzy"] == a["fuzzy"]
 PY
+"$bin" bench --drill posture --plant kinematic --trials 10 --away-config "$dir/slow.yaml" \
+  --plot "$dir/ecdf.png" --json > "$dir/p3.json"
+test -s "$dir/ecdf.png"
+python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); assert "fuzzy-paper" in j and "proportional-tuned" in j' "$dir/p3.json"
 refused "--home fuzzy contradicts" --home fuzzy --home-config "$dir/slow.yaml" --matches 2
 printf 'controller: fuzzy\ngains: {k_d: -1}\n' > "$dir/bad.yaml"
 refused "bad.yaml:2: gains:" --home-config "$dir/bad.yaml"

@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "common/angle.h"
+#include "controller/fuzzy_shape.h"
+#include "controller/motion.h"
 
 namespace sb::bench {
 namespace {
@@ -105,6 +107,50 @@ TEST(PostureDrillTest, GainsChangeTheOutcome) {
   d.entries.push_back(slow);
   const auto j = PostureJson(d, RunPostureDrill(d));
   EXPECT_LT(j["paired_difference_s"]["mean"].get<double>(), -0.3);  // fuzzy - slow < 0
+}
+
+// The test that every input matters: sharing one theta_r row across the grid
+// (the rows of targets behind made alike), or narrowing Near to the old 1.00-1.05 cm step,
+// changes the measured time to posture on the same placements.
+TEST(PostureDrillTest, ThetaRRowsAndTheNearBandChangeTheTimeToPosture) {
+  std::string shared = controller::EmbeddedFll();
+  for (const char* cell :
+       {"theta_r is N180 and theta_t is N180", "theta_r is N180 and theta_t is P180",
+        "theta_r is P180 and theta_t is N180", "theta_r is P180 and theta_t is P180"}) {
+    const std::string from = std::string(cell) + " then left is forward and right is forward";
+    const std::size_t at = shared.find(from);
+    ASSERT_NE(at, std::string::npos) << cell;
+    shared.replace(at, from.size(),
+                   std::string(cell) + " then left is backward and right is backward");
+  }
+  controller::FuzzyShape narrow;
+  narrow.near_full_cm = 1.00;
+  narrow.far_full_cm = 1.05;
+  PostureOptions d = Drill(Plant::kKinematic, 100);
+  d.jobs = 2;
+  d.entries = {
+      {"shipped", match::ControllerKind::kFuzzy, {}},
+      {"shared-rows",
+       match::ControllerKind::kFuzzy,
+       {{}, controller::RuleBase{shared, "shared", false}}},
+      {"near-1cm",
+       match::ControllerKind::kFuzzy,
+       {{},
+        controller::RuleBase{controller::ReshapeRuleBase(controller::EmbeddedFll(), narrow),
+                             "narrow", false}}}};
+  const auto r = RunPostureDrill(d);
+  int rows_differ = 0;
+  std::vector<double> shipped, near;
+  for (int k = 0; k < d.trials; ++k) {
+    rows_differ += std::fabs(r[0][k].time_s - r[1][k].time_s) > 1e-6 ? 1 : 0;
+    shipped.push_back(r[0][k].time_s);
+    near.push_back(r[2][k].time_s);
+  }
+  // Only targets behind with the desired heading opposite take the other direction.
+  EXPECT_GE(rows_differ, 3);
+  // Turning from 1.7 cm instead of 1 cm is faster on these placements, beyond doubt.
+  const MeanCi diff = PairedDifference(shipped, near);
+  EXPECT_LT(diff.hi, 0.0) << diff.mean;
 }
 
 }  // namespace

@@ -62,8 +62,8 @@ TEST(ControllerFuzzyRuleBase, ShippedFileLoadsAndMatchesTheEmbeddedCopy) {
     fwd += c->rule_kind(i) == SubController::kForward;
     back += c->rule_kind(i) == SubController::kBackward;
   }
-  EXPECT_EQ(fwd, 15);
-  EXPECT_EQ(back, 10);
+  EXPECT_EQ(fwd, 19);  // ahead and abeam, and behind with the desired heading opposite
+  EXPECT_EQ(back, 6);  // behind with the desired heading within 90 degrees
 }
 
 TEST(ControllerFuzzyRuleBase, AllRulesFireOnAGrid) {
@@ -151,9 +151,11 @@ TEST(ControllerFuzzyRuleBase, MatlabFisThroughTheImporter) {
   }
 }
 
-TEST(ControllerFuzzyBlend, BackwardDominatesWhenTheTargetIsBehind) {
+// Posture-aware: with the target behind, back in when that arrives facing the desired
+// heading (|theta_r| <= 90), turn round and drive in when the desired heading is opposite.
+TEST(ControllerFuzzyBlend, TargetBehindIsApproachedInTheDirectionOfTheSmallerFinalTurn) {
   auto c = Shipped();
-  for (double tr = -180.0; tr < 180.0; tr += 10.0) {   // any heading w.r.t. the desired one
+  for (double tr = -90.0; tr <= 90.0; tr += 10.0) {    // desired heading near the current
     for (double tt = 140.0; tt <= 180.0; tt += 5.0) {  // target behind: |bearing| >= 140
       for (double sign : {-1.0, 1.0}) {
         const FuzzyDetail r = c->EvaluateInputs({50.0, tr, WrapDegrees(sign * tt)});
@@ -161,6 +163,14 @@ TEST(ControllerFuzzyBlend, BackwardDominatesWhenTheTargetIsBehind) {
         EXPECT_LT(r.blended.left + r.blended.right, 0.0);  // net motion is backwards
       }
     }
+  }
+  for (double tr = 150.0; tr <= 210.0; tr += 10.0) {  // desired heading opposite
+    for (double tt = 150.0; tt <= 175.0; tt += 5.0) {
+      const FuzzyDetail r = c->EvaluateInputs({50.0, WrapDegrees(tr), tt});
+      EXPECT_GT(r.weight[0], r.weight[1]) << "theta_r " << tr << " bearing " << tt;
+    }
+  }
+  for (double tr = -180.0; tr < 180.0; tr += 10.0) {
     for (double tt = -60.0; tt <= 60.0; tt += 10.0) {  // target ahead: Forward only
       const FuzzyDetail r = c->EvaluateInputs({50.0, tr, tt});
       EXPECT_NEAR(r.weight[0], 1.0, 1e-12) << "theta_r " << tr << " bearing " << tt;
@@ -205,22 +215,26 @@ TEST(ControllerFuzzyBlend, CommandsAreContinuousAcrossRuleBoundaries) {
       // The one inherent discontinuity: near the target the turn error flips sign at
       // theta_r = 180 (turn left or right).
       const double tr = vary_r ? WrapDegrees(a) : fixed;
-      const bool turn_flip = d < 1.05 && std::abs(tr) > 180.0 - 2 * step;
-      if (!turn_flip) worst_smooth = std::max(worst_smooth, j);
+      const bool turn_flip = d < 1.75 && std::abs(tr) > 180.0 - 2 * step;
+      // The other: a U-turn (Forward with the target dead behind, desired heading
+      // opposite) goes left or right as theta_t wraps through 180.
+      const double tt = vary_r ? fixed : WrapDegrees(a);
+      const bool u_turn = d > 1.7 && std::abs(tt) > 180.0 - 2 * step && std::abs(tr) > 90.0;
+      if (!turn_flip && !u_turn) worst_smooth = std::max(worst_smooth, j);
       prev = cur;
     }
   };
-  for (double d : {0.5, 1.025, 3.0, 30.0, 100.0}) {
+  for (double d : {0.5, 1.725, 3.0, 30.0, 100.0}) {
     for (double fixed = -180.0 + 3.75; fixed < 180.0; fixed += 15.0) {
       scan(d, true, fixed);
       scan(d, false, fixed);
     }
   }
-  // Across the Near/Far band (1.00-1.05 cm) in 0.001 cm steps.
+  // Across the Near/Far band (1.70-1.75 cm) in 0.001 cm steps.
   for (double tr = -170.0; tr < 180.0; tr += 20.0) {
     for (double tt = -175.0; tt < 180.0; tt += 25.0) {
-      FuzzyDetail prev = c->EvaluateInputs({0.95, tr, tt});
-      for (double d = 0.951; d < 1.1; d += 0.001) {
+      FuzzyDetail prev = c->EvaluateInputs({1.65, tr, tt});
+      for (double d = 1.651; d < 1.8; d += 0.001) {
         const FuzzyDetail cur = c->EvaluateInputs({d, tr, tt});
         worst_smooth = std::max(worst_smooth, Jump(prev, cur));
         prev = cur;

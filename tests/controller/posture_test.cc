@@ -63,7 +63,9 @@ TEST(ControllerPosture, BothReachEveryRandomStartAndReportTimeToPosture) {
   EXPECT_EQ(f.reached, kStarts);
   EXPECT_EQ(f.stayed, f.reached);
   // It uses the backward sub-controller on a good share of the starts (target behind).
-  EXPECT_GT(f.used_backward, kStarts / 5);
+  // Backing in is chosen when the target is behind and the desired heading is near the
+  // current one (about a quarter of targets behind x half of headings).
+  EXPECT_GT(f.used_backward, kStarts / 10);
   // Proportional: reaches the position, but mostly with the wrong heading there, so it needs
   // the extra turn; it never drives backwards.
   EXPECT_EQ(p.reached, kStarts);
