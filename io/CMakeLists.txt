@@ -15,6 +15,4 @@ add_library(sb::io ALIAS sb_io)
 target_link_libraries(sb_io PUBLIC sb::match sb::vision yaml-cpp nlohmann_json::nlohmann_json
   OpenCV::core OpenCV::imgcodecs)
 target_compile_definitions(sb_io PRIVATE SB_VERSION="${PROJECT_VERSION}")
-if(SB_WITH_OSMESA)
-  target_link_libraries(sb_io PUBLIC sb::camera)
-endif()
+target_link_libraries(sb_io PUBLIC sb::camera_config)

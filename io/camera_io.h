@@ -7,7 +7,7 @@
 #include <string>
 
 #include "io/yaml_util.h"
-#include "sim/camera/renderer.h"
+#include "sim/camera/config.h"
 
 namespace sb::io {
 

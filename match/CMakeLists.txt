@@ -9,7 +9,7 @@ add_library(sb_match
 )
 add_library(sb::match ALIAS sb_match)
 target_link_libraries(sb_match PUBLIC
-  sb::common sb::sim sb::vision sb::predict sb::controller OpenCV::imgproc)
+  sb::common sb::sim sb::camera_config sb::vision sb::predict sb::controller OpenCV::imgproc)
 if(SB_WITH_OSMESA)
   target_link_libraries(sb_match PUBLIC sb::camera)
   target_compile_definitions(sb_match PUBLIC SB_WITH_OSMESA=1)

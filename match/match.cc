@@ -14,6 +14,9 @@
 #include "common/angle.h"
 #include "common/rng.h"
 #include "controller/fuzzy.h"
+#if SB_WITH_OSMESA
+#include "sim/camera/renderer.h"
+#endif
 #include "match/latency_queue.h"
 #include "match/metrics.h"
 #include "vision/calibration.h"
@@ -43,10 +46,19 @@ struct VisionStage {
   camera::Renderer renderer;
   vision::VisionPipeline pipeline;
 #else
-  explicit VisionStage(const MatchConfig&, std::uint64_t) {
+  // Built without the camera: vision mode is refused before any member is built, so
+  // the members exist only for the loop to compile.
+  [[noreturn]] static vision::VisionPipeline Refuse() {
     throw std::invalid_argument(
-        "mode vision: built without OSMesa (SB_WITH_OSMESA=OFF); use truth");
+        "mode vision: built without OSMesa (SB_WITH_OSMESA=OFF); use --mode truth");
   }
+  struct NoRenderer {
+    camera::Frame Render(const WorldState&) { return {}; }
+  };
+  explicit VisionStage(const MatchConfig&, std::uint64_t) : pipeline(Refuse()) {}
+
+  NoRenderer renderer;
+  vision::VisionPipeline pipeline;
 #endif
 };
 

@@ -10,7 +10,7 @@
 #include "match/observer.h"
 #include "match/options.h"
 #include "match/result.h"
-#include "sim/camera/renderer.h"
+#include "sim/camera/config.h"
 #include "sim/sim.h"
 #include "vision/detections.h"
 #include "vision/predict/ball_filter.h"

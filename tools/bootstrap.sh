@@ -3,7 +3,8 @@
 # and builds incrementally, then runs the main job or the test suite.
 #
 #   tools/bootstrap.sh match [soccerbench match options]   default match, pictures in out/
-#   tools/bootstrap.sh test                                  whole test suite (what CI runs)
+#   tools/bootstrap.sh test                                  whole test suite (what CI runs;
+#                                                            with CI=true also the nogl build)
 #   tools/bootstrap.sh build                                 install + build only
 set -euo pipefail
 
@@ -72,6 +73,12 @@ case "$what" in
   test)
     build
     ctest --test-dir "build/$preset" -j"$jobs" --output-on-failure --timeout 600 "$@"
+    # CI also builds and tests without the camera (truth mode only): the nogl preset.
+    if [ "${CI:-}" = "true" ]; then
+      [ -f build/nogl/CMakeCache.txt ] || cmake --preset nogl >&2
+      cmake --build build/nogl -j"$jobs" >&2
+      ctest --test-dir build/nogl -j"$jobs" --output-on-failure --timeout 600 "$@"
+    fi
     ;;
   *)
     echo "usage: tools/bootstrap.sh match|test|build [options]" >&2

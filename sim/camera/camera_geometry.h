@@ -7,7 +7,7 @@
 #include <opencv2/core.hpp>
 
 #include "common/types.h"
-#include "sim/camera/renderer.h"
+#include "sim/camera/config.h"
 
 namespace sb::camera::internal {
 

@@ -10,8 +10,12 @@ sb_add_test(match_loop_test SOURCES match_test.cc LIBS sb::match sb::io sb::repo
 set(SB_SCENARIOS_BOTH
   static_shot_right static_shot_left static_shot_wing rolling_intercept facing_away
   turn_in_place wall_bounce shot_around_goalkeeper goalkeeper_save ball_in_corner
-  extra_latency truth_noise vision_static_shot vision_heavy_noise vision_dropped_frames
-  vision_tilted_camera zero_latency)
+  extra_latency truth_noise zero_latency)
+# Vision-mode scenarios need the camera.
+if(SB_WITH_OSMESA)
+  list(APPEND SB_SCENARIOS_BOTH
+    vision_static_shot vision_heavy_noise vision_dropped_frames vision_tilted_camera)
+endif()
 set(SB_SCENARIOS_ONE kickoff free_ball robots_colliding head_on_goto)
 foreach(name ${SB_SCENARIOS_BOTH})
   foreach(c fuzzy proportional)
@@ -28,8 +32,16 @@ endforeach()
 
 add_test(NAME match.determinism.truth
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/determinism_test.sh $<TARGET_FILE:soccerbench> truth 20)
-add_test(NAME match.determinism.vision
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/determinism_test.sh $<TARGET_FILE:soccerbench> vision 5)
 add_test(NAME match.cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:soccerbench> ${PROJECT_SOURCE_DIR})
-set_tests_properties(match.determinism.truth match.determinism.vision match.cli
-                     PROPERTIES LABELS "match" TIMEOUT 180)
+set_tests_properties(match.determinism.truth match.cli PROPERTIES LABELS "match" TIMEOUT 180)
+if(SB_WITH_OSMESA)
+  add_test(NAME match.determinism.vision
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/determinism_test.sh $<TARGET_FILE:soccerbench> vision 5)
+  set_tests_properties(match.determinism.vision PROPERTIES LABELS "match" TIMEOUT 180)
+endif()
+# Built without the camera, vision mode is refused by name (and truth mode runs: the rest).
+if(NOT SB_WITH_OSMESA)
+  add_test(NAME match.nogl.vision_refused COMMAND soccerbench match --duration 1)
+  set_tests_properties(match.nogl.vision_refused PROPERTIES LABELS "match"
+                       PASS_REGULAR_EXPRESSION "built without OSMesa.*use --mode truth")
+endif()

@@ -24,6 +24,7 @@ TEST_F(Cli, SimDemoIsDeterministicJson) {
   EXPECT_EQ(a.at("final_hash"), b.at("final_hash"));
 }
 
+#if SB_WITH_OSMESA  // rendering needs the camera
 TEST_F(Cli, RenderWritesFrameAndTruthThatAgree) {
   std::string out, err;
   ASSERT_EQ(
@@ -60,6 +61,8 @@ TEST_F(Cli, RenderRefusesBadCameraValue) {
   EXPECT_NE(err.find("fov_y_deg"), std::string::npos) << err;
 }
 
+#endif
+
 TEST_F(Cli, RenderIntoMissingFolderFailsCleanly) {
   std::string out, err;
   EXPECT_NE(Run("render --out " + P("no/such/dir/f.png"), &out, &err), 0);
@@ -67,6 +70,7 @@ TEST_F(Cli, RenderIntoMissingFolderFailsCleanly) {
   EXPECT_EQ(FileCount(), 0);
 }
 
+#if SB_WITH_OSMESA
 TEST_F(Cli, RenderStartsFromAScenarioPlacement) {
   const std::string sc = Write("s.yaml",
                                "ball: {pos: [0.25, -0.15], vel: [0, 0]}\n"
@@ -94,6 +98,8 @@ TEST_F(Cli, RenderRefusesAScenarioWithAnUnknownKey) {
   EXPECT_NE(err.find("bal"), std::string::npos) << err;
   EXPECT_EQ(FileCount(), 1);
 }
+
+#endif
 
 TEST_F(Cli, MatchTakesTheLastOfARepeatedOption) {
   // The bootstrap passes defaults that a user's extra arguments override.
