@@ -327,14 +327,16 @@ Scenario ParseScenario(const std::string& text, const std::string& name) {
 }
 
 MatchConfigFile LoadMatchConfigFile(const std::string& path, const MatchOptions& base) {
-  const YAML::Node root = LoadYamlFile(path);
+  // Read once: the same bytes are parsed and hashed.
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(path + ": cannot open file");
+  std::stringstream bytes;
+  bytes << in.rdbuf();
+  const YAML::Node root = LoadYamlString(bytes.str(), path);
   const Scenario s = ParseNode(root, path, /*allow_expect=*/false, base);
   MatchConfigFile out;
   out.options = s.options;
   if (root.IsMap() && root["seed"]) out.seed = s.seed;
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream bytes;
-  bytes << in.rdbuf();
   Fnv1a h;
   h.Add(bytes.str());
   out.content_hash = h.value();

@@ -1,6 +1,5 @@
 // `soccerbench bench` (goal-rate benchmark, drill, sweep) and `soccerbench
 // merge` (shards -> the same summary).
-#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -288,7 +287,6 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
         return 0;
       }
 
-      const io::json run_id = bench::RunIdentity(b);
       std::vector<io::Record> records;
       if (!a->out.empty()) {
         const bench::BenchFileRun fr = bench::RunBenchToFile(b, a->out, a->resume);
@@ -300,17 +298,10 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
       } else {
         records = bench::RunBench(b);
       }
-      std::vector<bench::SourcedRecord> sourced;
-      for (const io::Record& r : records)
-        sourced.push_back({r, "match " + std::to_string(r.result.index)});
-      // Missing: of this shard only (the others are not this process's to run).
-      std::vector<std::int64_t> missing;
-      std::vector<std::int64_t> all_missing = bench::CheckRecords(sourced, &run_id);
-      const auto mine = bench::ShardIndices(b.matches, b.shard_index, b.shard_count);
-      for (std::int64_t i : all_missing) {
-        if (std::find(mine.begin(), mine.end(), i) != mine.end()) missing.push_back(i);
-      }
-      PrintSummary(SummaryOf(records, missing), a->json);
+      // Every match of the shard is in `records` now (RunBenchToFile checked the kept
+      // ones against this run), so none of the shard's is missing; the other shards'
+      // are not this process's to report (merge does).
+      PrintSummary(SummaryOf(records, {}), a->json);
       return 0;
     };
   });

@@ -1,14 +1,12 @@
 // `soccerbench tune`: NLopt BOBYQA over one controller's parameters on training
 // seeds, scored on held-out seeds; writes a controller file (and, for the fuzzy
 // controller, its reshaped rule base) that `match` and `bench` load.
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 
-#include <unistd.h>
-
+#include "bench/progress.h"
 #include "bench/tune.h"
 #include "io/controller_io.h"
 #include "io/files.h"
@@ -54,17 +52,13 @@ void AddTuneCommand(CLI::App& app, Handler* run) {
       if (!std::filesystem::is_directory(dir)) {
         throw io::ConfigError(a->out + ": folder " + dir.string() + " does not exist");
       }
-      const bool tty = ::isatty(2) != 0;
-      const auto t0 = std::chrono::steady_clock::now();
-      const bench::TuneResult r = bench::RunTune(a->t, [&](int k, double y, double best) {
-        if (!tty) return;
-        const double el =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        std::fprintf(stderr,
-                     "\r[%d/%d] evaluations  last %.4f  best %.4f  %.0f s, eta %.0f s\033[K", k,
-                     a->t.budget, y, best, el, el * (a->t.budget - k) / k);
+      bench::ProgressLine progress(a->t.budget, "evaluations");  // drawn on a terminal only
+      const bench::TuneResult r = bench::RunTune(a->t, [&](int, double y, double best) {
+        char note[64];
+        std::snprintf(note, sizeof note, "last %.4f  best %.4f", y, best);
+        progress.Tick(note);
       });
-      if (tty) std::fprintf(stderr, "\n");
+      progress.Finish();
       io::ControllerFile f;
       f.kind = a->t.kind;
       f.settings = r.settings;
