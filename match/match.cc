@@ -1,5 +1,7 @@
 #include "match/match.h"
 
+#include "match/runner.h"
+
 #include <chrono>
 #include <cmath>
 #include <deque>
@@ -134,27 +136,64 @@ WorldState InitialWorld(const MatchConfig& config) {
   return w;
 }
 
-MatchResult RunMatch(const MatchConfig& cfg, std::uint64_t seed, MatchObserver* observer) {
-  const auto wall0 = std::chrono::steady_clock::now();
-  const MatchOptions& o = cfg.options;
-  Validate(o);
-  const bool vision_mode = o.mode == Mode::kVision;
-
-  sim::Sim sim(cfg.sim);
-  sim.SetState(InitialWorld(cfg));
-  const WorldState& w = sim.state();
-
-  std::unique_ptr<VisionStage> vis;
-  if (vision_mode) vis = std::make_unique<VisionStage>(cfg, seed);
-
-  auto predictor = predict::MakeBallPredictor(o.predictor, cfg.predictor);
-  std::vector<predict::RobotFilter> filters(kNumRobots, predict::RobotFilter());
+struct MatchRunner::Impl {
+  Impl(const MatchConfig& config, std::uint64_t seed_, MatchObserver* obs_)
+      : cfg(config),
+        o(cfg.options),
+        seed(seed_),
+        observer(obs_),
+        sim(cfg.sim),
+        noise_rng(Derive(seed, kTruthNoiseSeedStream)),
+        queue(Commands{}),
+        shots(cfg.sim.field, cfg.sim.ball) {
+    Validate(o);
+    vision_mode = o.mode == Mode::kVision;
+    sim.SetState(InitialWorld(cfg));
+    if (vision_mode) vis = std::make_unique<VisionStage>(cfg, seed);
+    predictor = predict::MakeBallPredictor(o.predictor, cfg.predictor);
+    filters.assign(kNumRobots, predict::RobotFilter());
+    strategies[0] = std::make_unique<controller::TeamStrategy>(
+        cfg.strategy, Motion(TeamColor::kYellow, o.yellow_controller));
+    strategies[1] = std::make_unique<controller::TeamStrategy>(
+        cfg.strategy, Motion(TeamColor::kBlue, o.blue_controller));
+    // Goalkeeper ablation: another controller for id 0 while it keeps goal / clears.
+    if (o.yellow_keeper_controller) {
+      keeper_motion[0] = Motion(TeamColor::kYellow, *o.yellow_keeper_controller);
+    }
+    if (o.blue_keeper_controller)
+      keeper_motion[1] = Motion(TeamColor::kBlue, *o.blue_keeper_controller);
+    // Robots driven straight to a pose (scenarios) instead of by the strategy.
+    for (const RobotSetup& s : o.initial.robots) {
+      if (!s.goto_target) continue;
+      const int i = RobotIndex(s.id);
+      goto_target[i] = s.goto_target;
+      goto_motion[i] =
+          Motion(s.id.team, s.controller ? *s.controller
+                                         : (s.id.team == TeamColor::kYellow ? o.yellow_controller
+                                                                            : o.blue_controller));
+    }
+    period = o.period_ms;
+    latency = o.latency_ms;
+    latency_s = 1e-3 * static_cast<double>(latency);
+    end_tick = SecondsToTicks(o.duration_s);
+    ball_r = cfg.sim.ball.radius_m;
+    const WorldState& w = sim.state();
+    res.seed = seed;
+    res.duration_s = o.duration_s;
+    res.mode = o.mode;
+    res.home.controller = o.yellow_controller;
+    res.home.color = TeamColor::kYellow;
+    res.home.attack_sign = AttackSign(w, TeamColor::kYellow);
+    res.away.controller = o.blue_controller;
+    res.away.color = TeamColor::kBlue;
+    res.away.attack_sign = AttackSign(w, TeamColor::kBlue);
+    res.half_kickoffs.push_back(w.first_kickoff);
+    want_frames = observer && observer->WantsFrames();
+  }
 
   // Motion controllers per team and kind, with the team's gains and rule base
   // (shared by the team's robots that use them).
-  std::map<std::pair<int, ControllerKind>, std::shared_ptr<const controller::MotionController>>
-      motions;
-  auto motion = [&](TeamColor team, ControllerKind kind) {
+  std::shared_ptr<const controller::MotionController> Motion(TeamColor team, ControllerKind kind) {
     auto& m = motions[{static_cast<int>(team), kind}];
     if (!m) {
       const ControllerSettings& s = o.settings[static_cast<int>(team)];
@@ -162,292 +201,381 @@ MatchResult RunMatch(const MatchConfig& cfg, std::uint64_t seed, MatchObserver* 
                                            s.gains);
     }
     return m;
-  };
-  const controller::TeamStrategy yellow(cfg.strategy,
-                                        motion(TeamColor::kYellow, o.yellow_controller));
-  const controller::TeamStrategy blue(cfg.strategy, motion(TeamColor::kBlue, o.blue_controller));
-  std::array<controller::TeamState, 2> team_state{};
-  // Goalkeeper ablation: another controller for id 0 while it keeps goal / clears.
-  std::array<std::shared_ptr<const controller::MotionController>, 2> keeper_motion{};
-  if (o.yellow_keeper_controller) {
-    keeper_motion[0] = motion(TeamColor::kYellow, *o.yellow_keeper_controller);
-  }
-  if (o.blue_keeper_controller) {
-    keeper_motion[1] = motion(TeamColor::kBlue, *o.blue_keeper_controller);
-  }
-  // Robots driven straight to a pose (scenarios) instead of by the strategy.
-  std::array<std::optional<Pose2>, kNumRobots> goto_target{};
-  std::array<std::shared_ptr<const controller::MotionController>, kNumRobots> goto_motion{};
-  for (const RobotSetup& s : o.initial.robots) {
-    if (!s.goto_target) continue;
-    const int i = RobotIndex(s.id);
-    goto_target[i] = s.goto_target;
-    goto_motion[i] = motion(
-        s.id.team,
-        s.controller ? *s.controller
-                     : (s.id.team == TeamColor::kYellow ? o.yellow_controller : o.blue_controller));
   }
 
-  Rng noise_rng(Derive(seed, kTruthNoiseSeedStream));
-  LatencyQueue<Commands> queue(Commands{});
-  ShotCounter shots(cfg.sim.field, cfg.sim.ball);
-
-  const std::int64_t period = o.period_ms;
-  const std::int64_t latency = o.latency_ms;
-  const double latency_s = 1e-3 * static_cast<double>(latency);
   // The predictor's error: the ball it predicts for now + latency (what the
   // controllers act on) against the true ball at that tick. At latency 0 that is
   // the filter's estimate against the truth at the capture tick.
-  std::deque<std::pair<std::int64_t, Vec2>> pending_pred;
-  std::vector<double> pred_err;
-  auto score_predictions = [&](std::int64_t now) {
+  void ScorePredictions(std::int64_t now) {
+    const WorldState& w = sim.state();
     while (!pending_pred.empty() && pending_pred.front().first <= now) {
       if (pending_pred.front().first == now) {
         pred_err.push_back(1e3 * Norm(pending_pred.front().second - w.ball.pos));
       }
       pending_pred.pop_front();
     }
-  };
-  const std::int64_t end_tick = SecondsToTicks(o.duration_s);
-  const double ball_r = cfg.sim.ball.radius_m;
+  }
 
-  MatchResult res;
-  res.seed = seed;
-  res.duration_s = o.duration_s;
-  res.mode = o.mode;
-  res.home.controller = o.yellow_controller;
-  res.home.color = TeamColor::kYellow;
-  res.home.attack_sign = AttackSign(w, TeamColor::kYellow);
-  res.away.controller = o.blue_controller;
-  res.away.color = TeamColor::kBlue;
-  res.away.attack_sign = AttackSign(w, TeamColor::kBlue);
-
-  res.half_kickoffs.push_back(w.first_kickoff);
-  std::vector<double> ball_err, robot_err, heading_err;
-  int processed = 0, ball_found = 0, window_hits = 0;
-  double vision_ms = 0.0;
-  const bool want_frames = observer && observer->WantsFrames();
-
-  auto restart = [&](double t, bool kickoff) {
+  // Filters forget the past; `event` tells the observers (referee restarts).
+  void Restart(double t, bool kickoff, bool event) {
     predictor->Reset();
     for (auto& f : filters) f.Reset();
     if (vis) vis->pipeline.Reset();
     pending_pred.clear();
     shots.OnRestart();
-    if (observer) observer->OnRestart(t, kickoff);
-  };
+    if (observer && event) observer->OnRestart(t, kickoff);
+  }
 
-  while (w.tick < end_tick) {
-    const std::int64_t tick = w.tick;
-    const double t = TickToSeconds(tick);
-    FrameInfo info;
-    info.tick = tick;
-    info.time_s = t;
-    info.truth = &w;
+  void Sense();
+  PeriodEvents Advance();
 
-    // 1. Measure: a camera frame through the vision pipeline, or noisy truth.
-    cv::Mat overlay;
-    std::optional<vision::Detections> det;
-    if (vision_mode) {
-      camera::Frame frame = vis->renderer.Render(w);
-      if (!frame.dropped) {
-        std::optional<cv::Point2d> hint;
-        if (predictor->initialized()) {
-          const BallState p = predictor->PredictAt(t);
-          hint = vis->pipeline.calibration().WorldToImage({p.pos.x, p.pos.y, ball_r});
-        }
-        det = vis->pipeline.Process(frame.bgr, t, hint);
-        vision_ms += det->elapsed_ms;
-        info.measured = true;
-        if (det->ball.found) info.ball_measured = det->ball.world;
-        for (int i = 0; i < kNumRobots; ++i) {
-          if (det->robots[i].found) info.robots_measured[i] = det->robots[i].pose;
-        }
-        if (want_frames) {
-          overlay = frame.bgr.clone();
-          vis->pipeline.DrawOverlay(overlay, *det);
-        }
-      } else {
-        ++res.vision.frames_dropped;
+  const MatchConfig cfg;  // a copy: the runner may outlive the caller's config
+  const MatchOptions& o;
+  std::uint64_t seed;
+  MatchObserver* observer;
+  bool vision_mode = false;
+  sim::Sim sim;
+  std::unique_ptr<VisionStage> vis;
+  std::unique_ptr<predict::BallPredictor> predictor;
+  std::vector<predict::RobotFilter> filters;
+  std::map<std::pair<int, ControllerKind>, std::shared_ptr<const controller::MotionController>>
+      motions;
+  std::array<std::unique_ptr<controller::TeamStrategy>, 2> strategies;
+  std::array<controller::TeamState, 2> team_state{};
+  std::array<std::shared_ptr<const controller::MotionController>, 2> keeper_motion{};
+  std::array<std::optional<Pose2>, kNumRobots> goto_target{};
+  std::array<std::shared_ptr<const controller::MotionController>, kNumRobots> goto_motion{};
+  std::array<bool, 2> external{};
+  Commands external_cmds{};
+  Rng noise_rng;
+  LatencyQueue<Commands> queue;
+  ShotCounter shots;
+  std::int64_t period = 0, latency = 0, end_tick = 0;
+  double latency_s = 0.0, ball_r = 0.0;
+  std::deque<std::pair<std::int64_t, Vec2>> pending_pred;
+  std::vector<double> pred_err;
+  MatchResult res;
+  std::vector<double> ball_err, robot_err, heading_err;
+  int processed = 0, ball_found = 0, window_hits = 0;
+  double vision_ms = 0.0;
+  bool want_frames = false;
+  // This period, between Sense and Advance.
+  bool sensed = false;
+  FrameInfo info;
+  cv::Mat overlay;
+  controller::Observation obs;
+  Commands cmds{};
+  Estimates est;
+};
+
+void MatchRunner::Impl::Sense() {
+  const WorldState& w = sim.state();
+  const std::int64_t tick = w.tick;
+  const double t = TickToSeconds(tick);
+  info = FrameInfo{};
+  info.tick = tick;
+  info.time_s = t;
+  info.truth = &w;
+
+  // 1. Measure: a camera frame through the vision pipeline, or noisy truth.
+  overlay.release();
+  std::optional<vision::Detections> det;
+  if (vision_mode) {
+    camera::Frame frame = vis->renderer.Render(w);
+    if (!frame.dropped) {
+      std::optional<cv::Point2d> hint;
+      if (predictor->initialized()) {
+        const BallState p = predictor->PredictAt(t);
+        hint = vis->pipeline.calibration().WorldToImage({p.pos.x, p.pos.y, ball_r});
+      }
+      det = vis->pipeline.Process(frame.bgr, t, hint);
+      vision_ms += det->elapsed_ms;
+      info.measured = true;
+      if (det->ball.found) info.ball_measured = det->ball.world;
+      for (int i = 0; i < kNumRobots; ++i) {
+        if (det->robots[i].found) info.robots_measured[i] = det->robots[i].pose;
+      }
+      if (want_frames) {
+        overlay = frame.bgr.clone();
+        vis->pipeline.DrawOverlay(overlay, *det);
       }
     } else {
-      // Same number of draws every frame, so the stream does not depend on the state.
-      const bool dropped = Uniform(noise_rng, 0.0, 1.0) < o.truth_noise.drop_rate;
-      const double s = o.truth_noise.pos_sigma_m, sh = o.truth_noise.heading_sigma_rad;
-      const double bx = Gaussian(noise_rng) * s, by = Gaussian(noise_rng) * s;
-      std::array<Pose2, kNumRobots> rn{};
-      for (auto& n : rn)
-        n = {Gaussian(noise_rng) * s, Gaussian(noise_rng) * s, Gaussian(noise_rng) * sh};
-      if (!dropped) {
-        info.measured = true;
-        info.ball_measured = Vec2{w.ball.pos.x + bx, w.ball.pos.y + by};
-        for (int i = 0; i < kNumRobots; ++i) {
-          const RobotState& r = w.robots[i];
-          if (!r.active) continue;
-          info.robots_measured[i] =
-              Pose2{r.pose.x + rn[i].x, r.pose.y + rn[i].y, WrapAngle(r.pose.theta + rn[i].theta)};
-        }
-      } else {
-        ++res.vision.frames_dropped;
-      }
+      ++res.vision.frames_dropped;
     }
-
-    // 2. Vision error against the ground truth at the capture tick.
-    if (info.measured) {
-      ++processed;
-      if (info.ball_measured) {
-        ++ball_found;
-        ball_err.push_back(1e3 * Norm(*info.ball_measured - w.ball.pos));
-        if (det && !det->ball.fallback) ++window_hits;
-      }
+  } else {
+    // Same number of draws every frame, so the stream does not depend on the state.
+    const bool dropped = Uniform(noise_rng, 0.0, 1.0) < o.truth_noise.drop_rate;
+    const double s = o.truth_noise.pos_sigma_m, sh = o.truth_noise.heading_sigma_rad;
+    const double bx = Gaussian(noise_rng) * s, by = Gaussian(noise_rng) * s;
+    std::array<Pose2, kNumRobots> rn{};
+    for (auto& n : rn)
+      n = {Gaussian(noise_rng) * s, Gaussian(noise_rng) * s, Gaussian(noise_rng) * sh};
+    if (!dropped) {
+      info.measured = true;
+      info.ball_measured = Vec2{w.ball.pos.x + bx, w.ball.pos.y + by};
       for (int i = 0; i < kNumRobots; ++i) {
-        if (!info.robots_measured[i] || !w.robots[i].active) continue;
-        const Pose2& m = *info.robots_measured[i];
-        const Pose2& p = w.robots[i].pose;
-        robot_err.push_back(1e3 * std::hypot(m.x - p.x, m.y - p.y));
-        heading_err.push_back(std::fabs(RadToDeg(WrapAngle(m.theta - p.theta))));
+        const RobotState& r = w.robots[i];
+        if (!r.active) continue;
+        info.robots_measured[i] =
+            Pose2{r.pose.x + rn[i].x, r.pose.y + rn[i].y, WrapAngle(r.pose.theta + rn[i].theta)};
       }
-    }
-
-    // 3. Predictors, with the capture time.
-    predictor->Update(info.ball_measured, t);
-    for (int i = 0; i < kNumRobots; ++i) filters[i].Update(info.robots_measured[i], t);
-    if (predictor->initialized()) {
-      pending_pred.emplace_back(tick + latency, predictor->PredictAt(t + latency_s).pos);
-      score_predictions(tick);  // latency 0: scored against the capture tick
-    }
-
-    // 4. Observations at now + latency, and the teams' commands.
-    const double t_act = t + latency_s;
-    controller::Observation obs;
-    obs.time_s = t_act;
-    obs.field = cfg.sim.field;
-    obs.forecast_dt_s = 1e-3 * static_cast<double>(period);
-    for (int i = 0; i < kNumRobots; ++i) {
-      auto& e = obs.robots[i];
-      e.valid = filters[i].initialized();
-      if (e.valid) {
-        e.pose = filters[i].PredictAt(t_act);
-        e.twist = filters[i].twist();
-      }
-    }
-    if (predictor->initialized()) {
-      const BallState b = predictor->PredictAt(t_act);
-      obs.ball = {b.pos, b.vel, true};
-      obs.ball_forecast = predict::Forecast(*predictor, t_act, obs.forecast_dt_s, o.forecast_steps);
-    }
-    info.ball_estimate = predictor->Estimate();
-    info.ball_predicted = obs.ball.pos;
-    info.ball_forecast = obs.ball_forecast;
-
-    Commands cmds{};
-    for (int team = 0; team < 2; ++team) {
-      obs.team = static_cast<TeamColor>(team);
-      obs.attack_sign = AttackSign(w, obs.team);
-      const auto out = (team == 0 ? yellow : blue).Update(obs, &team_state[team]);
-      for (int id = 0; id < kRobotsPerTeam; ++id) {
-        const int i = team * kRobotsPerTeam + id;
-        cmds[i] = out[id];
-        const auto& intent = team_state[team].intents[id];
-        if (id == 0 && keeper_motion[team] && obs.robots[i].valid &&
-            (intent.phase == controller::Phase::kGoalkeep ||
-             intent.phase == controller::Phase::kClear)) {
-          cmds[i] = keeper_motion[team]->Drive(obs.robots[i].pose, intent.target);
-        }
-        info.targets[i] = team_state[team].intents[id].target;
-        info.phases[i] = controller::PhaseName(team_state[team].intents[id].phase);
-      }
-    }
-    for (int i = 0; i < kNumRobots; ++i) {
-      if (goto_target[i] && obs.robots[i].valid) {
-        cmds[i] = goto_motion[i]->Drive(obs.robots[i].pose, *goto_target[i]);
-        info.targets[i] = *goto_target[i];
-        info.phases[i] = "goto";
-      } else if (goto_target[i]) {
-        cmds[i] = {};
-      }
-      if (!w.robots[i].active) cmds[i] = {};
-    }
-    info.commands = cmds;
-    queue.Push(tick + latency, cmds);
-    shots.OnFrame(w, t);
-    ++res.frames;
-
-    if (observer) {
-      if (want_frames && !overlay.empty()) {
-        // Predicted ball and each robot's target on top of the pipeline's overlay.
-        const auto& cal = vis->pipeline.calibration();
-        if (obs.ball.valid) {
-          cv::circle(overlay, cal.WorldToImage({obs.ball.pos.x, obs.ball.pos.y, ball_r}), 4,
-                     cv::Scalar(255, 0, 255), 1, cv::LINE_AA);
-        }
-        for (int i = 0; i < kNumRobots; ++i) {
-          if (!w.robots[i].active) continue;
-          const cv::Point2d tp = cal.WorldToImage({info.targets[i].x, info.targets[i].y, 0.0});
-          cv::drawMarker(overlay, tp, cv::Scalar(0, 255, 0), cv::MARKER_TILTED_CROSS, 8, 1);
-          if (info.robots_measured[i] && info.phases[i]) {
-            const cv::Point2d rp = cal.WorldToImage(
-                {info.robots_measured[i]->x, info.robots_measured[i]->y, cfg.sim.robot.size_m});
-            cv::putText(overlay, info.phases[i], rp + cv::Point2d(8, -8), cv::FONT_HERSHEY_SIMPLEX,
-                        0.33, cv::Scalar(200, 255, 200), 1, cv::LINE_AA);
-          }
-        }
-        info.frame = &overlay;
-      }
-      observer->OnFrame(info);
-    }
-
-    // 5. Physics: one period of 1 ms ticks with the commands in force.
-    for (std::int64_t k = 0; k < period && w.tick < end_tick; ++k) {
-      const Vec2 ball_before = w.ball.pos;
-      const sim::StepEvents ev = sim.Step(queue.At(w.tick));
-      const double te = TickToSeconds(w.tick);
-      if (ev.goal_for) {
-        res.goals.push_back({te, *ev.goal_for, ball_before});
-        if (observer) observer->OnGoal(te, *ev.goal_for, ball_before);
-      }
-      if (ev.half_time) res.half_kickoffs.push_back(Opponent(w.first_kickoff));
-      if (ev.kickoff || ev.half_time) {
-        ++res.kickoffs;
-        restart(te, true);
-      } else if (ev.free_ball) {
-        ++res.free_balls;
-        restart(te, false);
-      }
-      score_predictions(w.tick);
+    } else {
+      ++res.vision.frames_dropped;
     }
   }
 
+  // 2. Vision error against the ground truth at the capture tick.
+  if (info.measured) {
+    ++processed;
+    if (info.ball_measured) {
+      ++ball_found;
+      ball_err.push_back(1e3 * Norm(*info.ball_measured - w.ball.pos));
+      if (det && !det->ball.fallback) ++window_hits;
+    }
+    for (int i = 0; i < kNumRobots; ++i) {
+      if (!info.robots_measured[i] || !w.robots[i].active) continue;
+      const Pose2& m = *info.robots_measured[i];
+      const Pose2& p = w.robots[i].pose;
+      robot_err.push_back(1e3 * std::hypot(m.x - p.x, m.y - p.y));
+      heading_err.push_back(std::fabs(RadToDeg(WrapAngle(m.theta - p.theta))));
+    }
+  }
+
+  // 3. Predictors, with the capture time.
+  predictor->Update(info.ball_measured, t);
+  for (int i = 0; i < kNumRobots; ++i) filters[i].Update(info.robots_measured[i], t);
+  if (predictor->initialized()) {
+    pending_pred.emplace_back(tick + latency, predictor->PredictAt(t + latency_s).pos);
+    ScorePredictions(tick);  // latency 0: scored against the capture tick
+  }
+  est = Estimates{};
+  est.tick = tick;
+  est.measured = info.measured;
+  if (predictor->initialized()) est.ball = predictor->Estimate();
+  for (int i = 0; i < kNumRobots; ++i) {
+    if (!filters[i].initialized()) continue;
+    RobotState r;
+    r.pose = filters[i].PredictAt(t);
+    r.twist = filters[i].twist();
+    est.robots[i] = r;
+  }
+
+  // 4. Observations at now + latency, and the built-in teams' commands.
+  const double t_act = t + latency_s;
+  obs = controller::Observation{};
+  obs.time_s = t_act;
+  obs.field = cfg.sim.field;
+  obs.forecast_dt_s = 1e-3 * static_cast<double>(period);
+  for (int i = 0; i < kNumRobots; ++i) {
+    auto& e = obs.robots[i];
+    e.valid = filters[i].initialized();
+    if (e.valid) {
+      e.pose = filters[i].PredictAt(t_act);
+      e.twist = filters[i].twist();
+    }
+  }
+  if (predictor->initialized()) {
+    const BallState b = predictor->PredictAt(t_act);
+    obs.ball = {b.pos, b.vel, true};
+    obs.ball_forecast = predict::Forecast(*predictor, t_act, obs.forecast_dt_s, o.forecast_steps);
+  }
+  info.ball_estimate = predictor->Estimate();
+  info.ball_predicted = obs.ball.pos;
+  info.ball_forecast = obs.ball_forecast;
+
+  cmds = Commands{};
+  for (int team = 0; team < 2; ++team) {
+    if (external[team]) {
+      for (int id = 0; id < kRobotsPerTeam; ++id) {
+        const int i = team * kRobotsPerTeam + id;
+        cmds[i] = external_cmds[i];
+        info.phases[i] = "external";
+      }
+      continue;
+    }
+    obs.team = static_cast<TeamColor>(team);
+    obs.attack_sign = AttackSign(w, obs.team);
+    const auto out = strategies[team]->Update(obs, &team_state[team]);
+    for (int id = 0; id < kRobotsPerTeam; ++id) {
+      const int i = team * kRobotsPerTeam + id;
+      cmds[i] = out[id];
+      const auto& intent = team_state[team].intents[id];
+      if (id == 0 && keeper_motion[team] && obs.robots[i].valid &&
+          (intent.phase == controller::Phase::kGoalkeep ||
+           intent.phase == controller::Phase::kClear)) {
+        cmds[i] = keeper_motion[team]->Drive(obs.robots[i].pose, intent.target);
+      }
+      info.targets[i] = team_state[team].intents[id].target;
+      info.phases[i] = controller::PhaseName(team_state[team].intents[id].phase);
+    }
+  }
+  for (int i = 0; i < kNumRobots; ++i) {
+    // An external team's robots are driven by its software, not by goto targets.
+    if (external[i / kRobotsPerTeam]) continue;
+    if (goto_target[i] && obs.robots[i].valid) {
+      cmds[i] = goto_motion[i]->Drive(obs.robots[i].pose, *goto_target[i]);
+      info.targets[i] = *goto_target[i];
+      info.phases[i] = "goto";
+    } else if (goto_target[i]) {
+      cmds[i] = {};
+    }
+  }
+  sensed = true;
+}
+
+PeriodEvents MatchRunner::Impl::Advance() {
+  const WorldState& w = sim.state();
+  const std::int64_t tick = w.tick;
+  for (int i = 0; i < kNumRobots; ++i) {
+    if (external[i / kRobotsPerTeam]) cmds[i] = external_cmds[i];
+    if (!w.robots[i].active) cmds[i] = {};
+  }
+  info.commands = cmds;
+  queue.Push(tick + latency, cmds);
+  shots.OnFrame(w, info.time_s);
+  ++res.frames;
+
+  if (observer) {
+    if (want_frames && !overlay.empty()) {
+      // Predicted ball and each robot's target on top of the pipeline's overlay.
+      const auto& cal = vis->pipeline.calibration();
+      if (obs.ball.valid) {
+        cv::circle(overlay, cal.WorldToImage({obs.ball.pos.x, obs.ball.pos.y, ball_r}), 4,
+                   cv::Scalar(255, 0, 255), 1, cv::LINE_AA);
+      }
+      for (int i = 0; i < kNumRobots; ++i) {
+        if (!w.robots[i].active) continue;
+        const cv::Point2d tp = cal.WorldToImage({info.targets[i].x, info.targets[i].y, 0.0});
+        cv::drawMarker(overlay, tp, cv::Scalar(0, 255, 0), cv::MARKER_TILTED_CROSS, 8, 1);
+        if (info.robots_measured[i] && info.phases[i]) {
+          const cv::Point2d rp = cal.WorldToImage(
+              {info.robots_measured[i]->x, info.robots_measured[i]->y, cfg.sim.robot.size_m});
+          cv::putText(overlay, info.phases[i], rp + cv::Point2d(8, -8), cv::FONT_HERSHEY_SIMPLEX,
+                      0.33, cv::Scalar(200, 255, 200), 1, cv::LINE_AA);
+        }
+      }
+      info.frame = &overlay;
+    }
+    observer->OnFrame(info);
+  }
+  sensed = false;
+
+  // 5. Physics: one period of 1 ms ticks with the commands in force.
+  PeriodEvents events;
+  for (std::int64_t k = 0; k < period && w.tick < end_tick; ++k) {
+    const Vec2 ball_before = w.ball.pos;
+    const sim::StepEvents ev = sim.Step(queue.At(w.tick));
+    const double te = TickToSeconds(w.tick);
+    if (ev.goal_for) {
+      res.goals.push_back({te, *ev.goal_for, ball_before});
+      events.goal_for = ev.goal_for;
+      if (observer) observer->OnGoal(te, *ev.goal_for, ball_before);
+    }
+    if (ev.half_time) {
+      res.half_kickoffs.push_back(Opponent(w.first_kickoff));
+      events.half_time = true;
+    }
+    if (ev.kickoff || ev.half_time) {
+      ++res.kickoffs;
+      events.kickoff = true;
+      Restart(te, true, true);
+    } else if (ev.free_ball) {
+      ++res.free_balls;
+      events.free_ball = true;
+      Restart(te, false, true);
+    }
+    ScorePredictions(w.tick);
+  }
+  return events;
+}
+
+MatchRunner::MatchRunner(const MatchConfig& config, std::uint64_t seed, MatchObserver* observer)
+    : impl_(std::make_unique<Impl>(config, seed, observer)) {}
+
+MatchRunner::~MatchRunner() = default;
+
+void MatchRunner::SetExternal(TeamColor team) { impl_->external[static_cast<int>(team)] = true; }
+
+bool MatchRunner::external(TeamColor team) const { return impl_->external[static_cast<int>(team)]; }
+
+bool MatchRunner::done() const { return impl_->sim.state().tick >= impl_->end_tick; }
+
+const WorldState& MatchRunner::world() const { return impl_->sim.state(); }
+
+const MatchConfig& MatchRunner::config() const { return impl_->cfg; }
+
+void MatchRunner::Sense() { impl_->Sense(); }
+
+const Estimates& MatchRunner::estimates() const { return impl_->est; }
+
+void MatchRunner::SetTeamCommands(TeamColor team,
+                                  const std::array<WheelCommand, kRobotsPerTeam>& wheels) {
+  const int t = static_cast<int>(team);
+  if (!impl_->external[t]) throw std::logic_error("SetTeamCommands: team is not external");
+  for (int id = 0; id < kRobotsPerTeam; ++id)
+    impl_->external_cmds[t * kRobotsPerTeam + id] = wheels[id];
+}
+
+PeriodEvents MatchRunner::Advance() {
+  if (!impl_->sensed) impl_->Sense();
+  return impl_->Advance();
+}
+
+void MatchRunner::Place(const WorldState& placed) {
+  WorldState s = placed;
+  s.tick = impl_->sim.state().tick;
+  s.score = impl_->sim.state().score;
+  s.half = impl_->sim.state().half;
+  impl_->sim.SetState(s);
+  impl_->Restart(TickToSeconds(s.tick), false, false);
+}
+
+MatchResult MatchRunner::Finish() {
+  Impl& m = *impl_;
+  MatchResult& res = m.res;
+  const WorldState& w = m.sim.state();
   res.home.goals = w.score.yellow;
   res.away.goals = w.score.blue;
   for (TeamResult* tr : {&res.home, &res.away}) {
-    const TeamCounters& c = shots.team(tr->color);
+    const TeamCounters& c = m.shots.team(tr->color);
     tr->shots = c.shots;
     tr->shots_on_target = c.shots_on_target;
     tr->time_to_first_shot_s = c.first_shot_s;
-    tr->possession = shots.Possession(tr->color);
+    tr->possession = m.shots.Possession(tr->color);
   }
-  res.vision.ball_mm = Summarize(ball_err);
-  res.vision.robot_mm = Summarize(robot_err);
-  res.vision.heading_deg = Summarize(heading_err);
-  if (processed > 0) {
-    res.vision.ball_found_rate = static_cast<double>(ball_found) / processed;
-    res.vision.window_hit_rate = vision_mode ? static_cast<double>(window_hits) / processed : 0.0;
+  res.vision.ball_mm = Summarize(m.ball_err);
+  res.vision.robot_mm = Summarize(m.robot_err);
+  res.vision.heading_deg = Summarize(m.heading_err);
+  if (m.processed > 0) {
+    res.vision.ball_found_rate = static_cast<double>(m.ball_found) / m.processed;
+    res.vision.window_hit_rate =
+        m.vision_mode ? static_cast<double>(m.window_hits) / m.processed : 0.0;
   }
-  res.predictor_mm = Summarize(pred_err);
-  if (cfg.collect_rule_stats) {
+  res.predictor_mm = Summarize(m.pred_err);
+  if (m.cfg.collect_rule_stats) {
     for (int team = 0; team < 2; ++team) {
-      const auto it = motions.find({team, ControllerKind::kFuzzy});
-      if (it == motions.end()) continue;
+      const auto it = m.motions.find({team, ControllerKind::kFuzzy});
+      if (it == m.motions.end()) continue;
       const auto* f = dynamic_cast<const controller::FuzzyController*>(it->second.get());
       if (f) res.rule_stats[team] = f->RuleShares();
     }
   }
   res.final_hash = Hash(w);
+  res.timing.vision_ms_mean = m.processed > 0 && m.vision_mode ? m.vision_ms / m.processed : 0.0;
+  return res;
+}
+
+MatchResult RunMatch(const MatchConfig& cfg, std::uint64_t seed, MatchObserver* observer) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  MatchRunner runner(cfg, seed, observer);
+  while (!runner.done()) {
+    runner.Sense();
+    runner.Advance();
+  }
+  MatchResult res = runner.Finish();
   Timing& tm = res.timing;
   tm.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  tm.realtime_factor = tm.wall_s > 0 ? o.duration_s / tm.wall_s : 0.0;
-  tm.vision_ms_mean = processed > 0 && vision_mode ? vision_ms / processed : 0.0;
+  tm.realtime_factor = tm.wall_s > 0 ? cfg.options.duration_s / tm.wall_s : 0.0;
   return res;
 }
 
