@@ -15,7 +15,10 @@ double R(double v) { return std::isfinite(v) ? std::round(v * 1e6) / 1e6 : 0.0; 
 
 SideSummary Side(const std::vector<const TeamResult*>& teams, const std::vector<double>& goals) {
   SideSummary s;
-  if (!teams.empty()) s.controller = teams.front()->controller;
+  if (!teams.empty()) {
+    s.controller = teams.front()->controller;
+    s.external = teams.front()->external;
+  }
   s.goals_per_match = MeanConfidence(goals);
   double pos = 0.0;
   for (const TeamResult* t : teams) {
@@ -37,7 +40,7 @@ json CiJson(const MeanCi& m) {
 }
 
 json SideJson(const SideSummary& s) {
-  return {{"controller", ChoiceName(s.controller)},
+  return {{"controller", s.external ? "external" : ChoiceName(s.controller)},
           {"goals", s.goals},
           {"goals_per_match", CiJson(s.goals_per_match)},
           {"shots", s.shots},
@@ -67,7 +70,9 @@ BenchSummary Summarize(std::vector<MatchResult> records) {
   int kick_home = 0, kick_away = 0;
   for (const auto& r : records) {
     if (r.home.controller != records.front().home.controller ||
-        r.away.controller != records.front().away.controller) {
+        r.away.controller != records.front().away.controller ||
+        r.home.external != records.front().home.external ||
+        r.away.external != records.front().away.external) {
       throw std::invalid_argument("records mix different controller pairings");
     }
     if (r.mode != records.front().mode || r.duration_s != records.front().duration_s) {
@@ -106,7 +111,7 @@ std::string HumanSummary(const BenchSummary& s) {
   o.precision(2);
   o << s.matches << " matches\n";
   auto side = [&](const char* label, const SideSummary& t) {
-    o << "  " << label << " " << ChoiceName(t.controller) << ": " << t.goals << " goals, "
+    o << "  " << label << " " << (t.external ? "external" : ChoiceName(t.controller)) << ": " << t.goals << " goals, "
       << t.goals_per_match.mean << " per match (95 % CI " << t.goals_per_match.lo << " .. "
       << t.goals_per_match.hi << "), shots " << t.shots << ", on target " << t.shots_on_target
       << " (accuracy " << 100.0 * t.shot_accuracy << " %), possession " << 100.0 * t.possession

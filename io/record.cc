@@ -28,7 +28,7 @@ json OrNull(const std::optional<T>& v) {
 }
 
 json TeamJson(const TeamResult& t) {
-  json j = {{"controller", ChoiceName(t.controller)},
+  json j = {{"controller", t.external ? "external" : ChoiceName(t.controller)},
             {"color", TeamName(t.color)},
             {"attack_sign", t.attack_sign},
             {"goals", t.goals},
@@ -46,7 +46,8 @@ E Choice(const json& j, const char* key) {
 
 TeamResult TeamFrom(const json& j) {
   TeamResult t;
-  t.controller = Choice<ControllerKind>(j, "controller");
+  t.external = j.at("controller") == "external";
+  if (!t.external) t.controller = Choice<ControllerKind>(j, "controller");
   t.color = Choice<TeamColor>(j, "color");
   t.attack_sign = j.at("attack_sign").get<int>();
   t.goals = j.at("goals").get<int>();
@@ -308,7 +309,8 @@ std::string HumanSummary(const MatchResult& r) {
   o.precision(1);
   o << "match seed " << r.seed << ", " << r.duration_s << " s, " << ChoiceName(r.mode) << " mode\n";
   auto team = [&](const char* label, const TeamResult& t) {
-    o << "  " << label << " (" << TeamName(t.color) << ", " << ChoiceName(t.controller)
+    o << "  " << label << " (" << TeamName(t.color) << ", "
+      << (t.external ? "external" : ChoiceName(t.controller))
       << "): " << t.goals << " goals, " << t.shots << " shots (" << t.shots_on_target
       << " on target), possession " << 100.0 * t.possession << " %";
     if (t.time_to_first_shot_s) o << ", first shot at " << *t.time_to_first_shot_s << " s";

@@ -35,6 +35,7 @@ struct TeamResult {
   int shots_on_target = 0;  ///< of which rolling straight into the goal mouth
   std::optional<double> time_to_first_shot_s;  ///< simulated time of the first shot
   double possession = 0.0;                     ///< share of frames this team was nearest the ball
+  bool external = false;  ///< driven over the network (serve); `controller` then unused
 };
 
 /// Vision figures (vision mode; in truth mode only the counters are set).

@@ -8,6 +8,7 @@ add_executable(soccerbench
   cmd_scenario.cc
   cmd_bench.cc
   cmd_tune.cc
+  cmd_serve.cc
   controller_args.cc
 )
-target_link_libraries(soccerbench PRIVATE sb::match sb::io sb::bench sb::report CLI11::CLI11)
+target_link_libraries(soccerbench PRIVATE sb::match sb::io sb::bench sb::report sb::net CLI11::CLI11)

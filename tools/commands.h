@@ -48,5 +48,7 @@ void AddScenarioCommand(CLI::App& app, Handler* run);
 void AddBenchCommands(CLI::App& app, Handler* run);
 /// Adds `soccerbench tune`.
 void AddTuneCommand(CLI::App& app, Handler* run);
+/// Adds `soccerbench serve` and `soccerbench client` (FIRASim / VSSReferee protocol).
+void AddServeCommands(CLI::App& app, Handler* run);
 
 }  // namespace sb::tools

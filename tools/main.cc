@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   sb::tools::AddScenarioCommand(app, &run);
   sb::tools::AddBenchCommands(app, &run);
   sb::tools::AddTuneCommand(app, &run);
+  sb::tools::AddServeCommands(app, &run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
