@@ -111,11 +111,11 @@ std::string HumanSummary(const BenchSummary& s) {
   o.precision(2);
   o << s.matches << " matches\n";
   auto side = [&](const char* label, const SideSummary& t) {
-    o << "  " << label << " " << (t.external ? "external" : ChoiceName(t.controller)) << ": " << t.goals << " goals, "
-      << t.goals_per_match.mean << " per match (95 % CI " << t.goals_per_match.lo << " .. "
-      << t.goals_per_match.hi << "), shots " << t.shots << ", on target " << t.shots_on_target
-      << " (accuracy " << 100.0 * t.shot_accuracy << " %), possession " << 100.0 * t.possession
-      << " %\n";
+    o << "  " << label << " " << (t.external ? "external" : ChoiceName(t.controller)) << ": "
+      << t.goals << " goals, " << t.goals_per_match.mean << " per match (95 % CI "
+      << t.goals_per_match.lo << " .. " << t.goals_per_match.hi << "), shots " << t.shots
+      << ", on target " << t.shots_on_target << " (accuracy " << 100.0 * t.shot_accuracy
+      << " %), possession " << 100.0 * t.possession << " %\n";
   };
   side("home", s.home);
   side("away", s.away);

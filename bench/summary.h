@@ -19,7 +19,7 @@ using match::MatchResult;
 /// One controller's figures over a series (the bench's home or away side).
 struct SideSummary {
   ControllerKind controller = ControllerKind::kFuzzy;  ///< motion controller
-  bool external = false;  ///< a team played over the network (serve)
+  bool external = false;                               ///< a team played over the network (serve)
   MeanCi goals_per_match;      ///< mean goals per match with 95 % t-interval
   int goals = 0;               ///< total goals
   int shots = 0;               ///< total shots

@@ -3,6 +3,9 @@
 set(SB_PROTO_NAMES common packet vssref_common vssref_command vssref_placement)
 list(TRANSFORM SB_PROTO_NAMES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/proto/ OUTPUT_VARIABLE SB_PROTO_FILES)
 list(TRANSFORM SB_PROTO_FILES APPEND .proto)
+# The tests generate Python modules from the same files.
+set(SB_PROTO_NAMES_FOR_TESTS ${SB_PROTO_NAMES} PARENT_SCOPE)
+set(SB_PROTO_FILES_FOR_TESTS ${SB_PROTO_FILES} PARENT_SCOPE)
 set(SB_PROTO_OUT ${PROJECT_BINARY_DIR}/net/proto)
 file(MAKE_DIRECTORY ${SB_PROTO_OUT})
 

@@ -68,11 +68,14 @@ class Session {
     Clock::time_point step_end = wall0;
     bool stepped = false;  // a physics period ended since the last frame
     while (!runner_.done()) {
-      runner_.Sense();
+      // The truth is out as soon as the physics is done; the vision feed needs
+      // the camera and the filters first.
+      if (vision_feed_) runner_.Sense();
       const std::string env = EncodeEnvironment(Feed(), field_);
       Send(*vision_tx_, env);
       ++stats_.frames_sent;
       if (stepped) latency_ms_.push_back(MsSince(step_end));
+      if (!vision_feed_) runner_.Sense();
       Collect(env, first);
       first = false;
       for (int team = 0; team < 2; ++team) {
@@ -225,7 +228,11 @@ class Session {
         rs.wheel = {};
         rs.active = r.active;
       }
-      if (!TryPlace(s)) ++stats_.teams[0].dropped;
+      if (!TryPlace(s)) {
+        ++stats_.teams[0].dropped;
+      } else if (pkt->ball) {
+        ++stats_.ball_replacements;
+      }
     }
   }
 

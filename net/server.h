@@ -38,13 +38,14 @@ struct ServeOptions {
 
 /// What serve counted, besides the match record.
 struct ServeStats {
-  std::array<TeamCounters, 2> teams;  ///< by TeamColor
-  std::int64_t malformed = 0;         ///< datagrams that were not a Packet / Placement
-  std::int64_t frames_sent = 0;       ///< Environment packets
-  std::int64_t send_failures = 0;     ///< datagrams the kernel refused
-  std::int64_t referee_commands = 0;  ///< VSSRef_Command packets
-  std::int64_t stoppages = 0;         ///< kickoff / free-ball stoppages held
-  double send_latency_ms_p50 = 0.0;   ///< end of a physics period -> Environment sent
+  std::array<TeamCounters, 2> teams;   ///< by TeamColor
+  std::int64_t malformed = 0;          ///< datagrams that were not a Packet / Placement
+  std::int64_t ball_replacements = 0;  ///< ball placed by a Replacement
+  std::int64_t frames_sent = 0;        ///< Environment packets
+  std::int64_t send_failures = 0;      ///< datagrams the kernel refused
+  std::int64_t referee_commands = 0;   ///< VSSRef_Command packets
+  std::int64_t stoppages = 0;          ///< kickoff / free-ball stoppages held
+  double send_latency_ms_p50 = 0.0;    ///< end of a physics period -> Environment sent
   double send_latency_ms_p99 = 0.0;
 };
 

@@ -20,6 +20,7 @@ packages=(
   libopencv-videoio-dev libopencv-calib3d-dev
   libosmesa6-dev libfuzzylite-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev parallel python3 libnlopt-cxx-dev
+  libprotobuf-dev protobuf-compiler libasio-dev python3-protobuf
 )
 
 install_missing() {

@@ -116,6 +116,7 @@ nlohmann::ordered_json ExternalJson(const net::ServeResult& r, const net::ServeO
         {"replacements", c.replacements}, {"placements", c.placements}};
   }
   ext["malformed"] = r.stats.malformed;
+  ext["ball_replacements"] = r.stats.ball_replacements;
   ext["frames_sent"] = r.stats.frames_sent;
   ext["referee_commands"] = r.stats.referee_commands;
   ext["stoppages"] = r.stats.stoppages;

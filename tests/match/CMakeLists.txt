@@ -1,6 +1,6 @@
 # Unit tests of the match module (no renderer needed except match_test).
 sb_add_test(match_unit_test
-  SOURCES latency_queue_test.cc metrics_test.cc
+  SOURCES latency_queue_test.cc metrics_test.cc runner_test.cc
   LIBS sb::match LABELS match)
 sb_add_test(match_loop_test SOURCES match_test.cc LIBS sb::match sb::io sb::report LABELS match)
 

@@ -1,0 +1,91 @@
+// MatchRunner, the loop one period at a time: the same record as RunMatch, an
+// external team moves only by the commands handed in, and placements land.
+#include <gtest/gtest.h>
+
+#include "match/match.h"
+#include "match/runner.h"
+
+namespace sb::match {
+namespace {
+
+MatchConfig Short(double s) {
+  MatchOptions o;
+  o.duration_s = s;
+  return BuildMatchConfig(o);
+}
+
+TEST(RunnerTest, SteppingByHandGivesRunMatchsRecord) {
+  const MatchConfig cfg = Short(10.0);
+  const MatchResult a = RunMatch(cfg, 9);
+  MatchRunner r(cfg, 9);
+  while (!r.done()) {
+    r.Sense();
+    r.Advance();
+  }
+  const MatchResult b = r.Finish();
+  EXPECT_EQ(a.final_hash, b.final_hash);
+  EXPECT_EQ(a.frames, b.frames);
+  EXPECT_EQ(a.home.shots, b.home.shots);
+}
+
+// Yellow 2 alone on its side, a blue robot far off, referee off.
+MatchConfig Apart(double s) {
+  MatchOptions o;
+  o.duration_s = s;
+  o.referee = false;
+  o.initial.explicit_robots = true;
+  RobotSetup y, b;
+  y.id = {TeamColor::kYellow, 2};
+  y.pose = {-0.4, 0.3, 0.0};
+  b.id = {TeamColor::kBlue, 0};
+  b.pose = {0.6, -0.4, 0.0};
+  o.initial.robots = {y, b};
+  o.initial.ball = BallState{{0.5, -0.55}, {}};
+  return BuildMatchConfig(o);
+}
+
+TEST(RunnerTest, AnExternalTeamMovesOnlyByTheCommandsHandedIn) {
+  const MatchConfig cfg = Apart(2.0);
+  MatchRunner idle(cfg, 3), driven(cfg, 3);
+  idle.SetExternal(TeamColor::kYellow);
+  driven.SetExternal(TeamColor::kYellow);
+  EXPECT_TRUE(idle.external(TeamColor::kYellow));
+  EXPECT_FALSE(idle.external(TeamColor::kBlue));
+  const Pose2 start = idle.world().robots[2].pose;
+  while (!idle.done()) {
+    idle.Sense();
+    idle.Advance();
+    driven.Sense();
+    driven.SetTeamCommands(TeamColor::kYellow, {WheelCommand{}, {}, {0.3, 0.3}});
+    driven.Advance();
+  }
+  // No commands: yellow 2 stays where it was put.
+  const Pose2 still = idle.world().robots[2].pose;
+  const Pose2 moved = driven.world().robots[2].pose;
+  EXPECT_NEAR(still.x, start.x, 0.01);
+  EXPECT_NEAR(still.y, start.y, 0.01);
+  // 0.3 m/s straight for ~1.9 s (35 ms latency, motor lag): about half a metre.
+  EXPECT_GT(std::hypot(moved.x - start.x, moved.y - start.y), 0.4);
+  // The blue side played in both: it is not external.
+  EXPECT_THROW(driven.SetTeamCommands(TeamColor::kBlue, {}), std::logic_error);
+}
+
+TEST(RunnerTest, PlaceMovesBodiesAndRefusesOffPitchOnes) {
+  MatchRunner r(Short(1.0), 1);
+  r.Sense();
+  r.Advance();
+  WorldState s = r.world();
+  s.ball.pos = {0.3, -0.2};
+  s.ball.vel = {};
+  s.tick = 12345;  // ignored: the clock is the runner's
+  r.Place(s);
+  EXPECT_EQ(r.world().ball.pos, (Vec2{0.3, -0.2}));
+  EXPECT_NE(r.world().tick, 12345);
+  s = r.world();
+  s.robots[0].pose.x = 3.0;
+  EXPECT_THROW(r.Place(s), std::invalid_argument);
+  EXPECT_EQ(r.world().ball.pos, (Vec2{0.3, -0.2}));
+}
+
+}  // namespace
+}  // namespace sb::match
