@@ -86,7 +86,7 @@ class Session {
       }
       if (stoppage_left_ms_ > 0) {
         stoppage_left_ms_ -= period_ms_;
-        if (stoppage_left_ms_ <= 0) EndStoppage();
+        if (stoppage_left_ms_ <= 0) EndStoppage(clock_ms_ + period_ms_);  // play resumes next
         stepped = false;
       } else {
         const match::PeriodEvents ev = runner_.Advance();
@@ -152,12 +152,13 @@ class Session {
     if (!tx.Send(bytes)) ++stats_.send_failures;
   }
 
-  void SendReferee(Foul foul, std::optional<TeamColor> team, int quadrant) {
+  void SendReferee(Foul foul, std::optional<TeamColor> team, int quadrant,
+                   std::optional<std::int64_t> at_ms = std::nullopt) {
     RefereeCommand c;
     c.foul = foul;
     c.team = team;
     c.quadrant = quadrant;
-    c.timestamp_s = 1e-3 * static_cast<double>(clock_ms_);
+    c.timestamp_s = 1e-3 * static_cast<double>(at_ms.value_or(clock_ms_));
     c.half = runner_.world().half;
     Send(*referee_tx_, EncodeRefereeCommand(c));
     ++stats_.referee_commands;
@@ -168,11 +169,11 @@ class Session {
     SendReferee(foul, team, quadrant);
     placements_ = {};
     stoppage_left_ms_ = opt_.stoppage_ms;
-    if (stoppage_left_ms_ <= 0) EndStoppage();
+    if (stoppage_left_ms_ <= 0) EndStoppage(clock_ms_);
   }
 
   // Teams' placements over the referee's automatic one, then play.
-  void EndStoppage() {
+  void EndStoppage(std::int64_t resume_ms) {
     stoppage_left_ms_ = 0;
     for (int team = 0; team < 2; ++team) {
       if (!placements_[team]) continue;
@@ -191,7 +192,7 @@ class Session {
       }
     }
     placements_ = {};
-    SendReferee(Foul::kGameOn, std::nullopt, 0);
+    SendReferee(Foul::kGameOn, std::nullopt, 0, resume_ms);
   }
 
   bool TryPlace(const WorldState& s) {

@@ -11,6 +11,7 @@ namespace {
 MatchConfig Short(double s) {
   MatchOptions o;
   o.duration_s = s;
+  o.mode = Mode::kTruth;
   return BuildMatchConfig(o);
 }
 
@@ -32,6 +33,7 @@ TEST(RunnerTest, SteppingByHandGivesRunMatchsRecord) {
 MatchConfig Apart(double s) {
   MatchOptions o;
   o.duration_s = s;
+  o.mode = Mode::kTruth;
   o.referee = false;
   o.initial.explicit_robots = true;
   RobotSetup y, b;

@@ -23,6 +23,7 @@ using std::chrono::milliseconds;
 match::MatchConfig LoneRobot(double duration_s) {
   match::MatchOptions o;
   o.duration_s = duration_s;
+  o.mode = match::Mode::kTruth;  // the truth feed (vision feed: serve_client_test.sh)
   o.period_ms = 16;
   o.latency_ms = 0;
   o.referee = false;
@@ -206,6 +207,53 @@ TEST(ServeTest, FloodsAndGarbageAreCountedNeverFatal) {
   const ServeResult r = PlayWith(&client, LoneRobot(1.0), Options(161, true), nullptr);
   EXPECT_GT(r.stats.malformed, 100);
   EXPECT_EQ(r.stats.teams[0].late, 0);
+}
+
+TEST(ServeTest, StoppagesFreezePlayTakePlacementsAndEndInGameOn) {
+  const int off = 181;
+  ServeOptions so = Options(off, true);
+  so.stoppage_ms = 480;  // 30 frames of 16 ms
+  so.kickoff_stoppage = true;
+  Endpoints e;
+  UdpReceiver referee(e.referee_addr, e.referee_port + off, e.interface_addr);
+  UdpSender placement(e.placement_addr, e.placement_port + off, e.interface_addr);
+  ScriptedClient client(off, {0.3, 0.3});  // drives hard all the time, stoppage or not
+  std::optional<Pose2> during, after;
+  client.on_frame = [&](const FeedFrame& f, UdpSender&) {
+    const auto& me = f.robots[0];
+    if (f.step_ms == 160) {
+      Placement p;
+      p.team = TeamColor::kYellow;
+      p.robots = {{{TeamColor::kYellow, 0}, {-0.5, 0.3, DegToRad(45.0)}, true}};
+      placement.Send(EncodePlacement(p));
+    }
+    if (f.step_ms == 320 && me) during = me->pose;
+    if (f.step_ms == 496 && me) after = me->pose;  // the first frame after GAME_ON
+  };
+  const ServeResult r = PlayWith(&client, LoneRobot(1.0), so, nullptr);
+  // Frozen: 320 ms of full-speed commands did not move the robot from its start.
+  ASSERT_TRUE(during);
+  EXPECT_NEAR(during->x, -0.40, 1e-9);
+  EXPECT_NEAR(during->y, 0.0, 1e-9);
+  // Then the team's placement, not the automatic one.
+  ASSERT_TRUE(after);
+  EXPECT_NEAR(after->x, -0.5, 0.01);
+  EXPECT_NEAR(after->y, 0.3, 0.01);
+  EXPECT_NEAR(after->theta, DegToRad(45.0), DegToRad(2.0));
+  EXPECT_EQ(r.stats.teams[0].placements, 1);
+  EXPECT_EQ(r.stats.stoppages, 1);
+  // KICKOFF for the team that kicks off, GAME_ON, HALT.
+  std::vector<RefereeCommand> seen;
+  while (auto d = referee.Poll()) {
+    if (auto c = DecodeRefereeCommand(d->data(), d->size())) seen.push_back(*c);
+  }
+  ASSERT_EQ(seen.size(), 3u);
+  EXPECT_EQ(seen[0].foul, Foul::kKickoff);
+  EXPECT_EQ(seen[0].team, TeamColor::kYellow);
+  EXPECT_EQ(seen[0].half, 1);
+  EXPECT_EQ(seen[1].foul, Foul::kGameOn);
+  EXPECT_NEAR(seen[1].timestamp_s, 0.48, 1e-9);
+  EXPECT_EQ(seen[2].foul, Foul::kHalt);
 }
 
 TEST(ServeTest, BadOptionsAreRefusedByName) {
