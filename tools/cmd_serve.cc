@@ -133,11 +133,12 @@ void AddServeCommands(CLI::App& app, Handler* run) {
                 "yellow (home) side: external | fuzzy | proportional "
                 "(default external)");
   c->add_option("--blue", a->blue, "blue (away) side (default fuzzy)");
-  c->add_option("--duration", a->duration_s, "simulated seconds per match (default 300)")
-      ->check(CLI::Range(0.001, 86400.0));
+  auto* o_dur =
+      c->add_option("--duration", a->duration_s, "simulated seconds per match (default 300)")
+          ->check(CLI::Range(0.001, 86400.0));
   c->add_option("--seed", a->seed, "match seed (default 1)");
-  c->add_option("--matches", a->matches, "matches in a row (default 1)")
-      ->check(CLI::Range(1, 100000));
+  auto* o_matches = c->add_option("--matches", a->matches, "matches in a row (default 1)")
+                        ->check(CLI::Range(1, 100000));
   c->add_option("--speed", a->speed,
                 "realtime (FIRASim's pace), max, or a factor (default "
                 "realtime)");
@@ -158,10 +159,11 @@ void AddServeCommands(CLI::App& app, Handler* run) {
   c->add_option("--scenario", a->scenarios,
                 "play scenario files instead of a match; exit 0 only when all hold")
       ->check(CLI::ExistingFile);
-  c->add_option("--config", a->config, "YAML match config (scenario schema, no expect)")
-      ->check(CLI::ExistingFile);
+  auto* o_config =
+      c->add_option("--config", a->config, "YAML match config (scenario schema, no expect)")
+          ->check(CLI::ExistingFile);
   c->add_flag("--json", a->json, "print one JSON object per match");
-  c->add_option("--out", a->out, "append one JSONL record per match (for merge)");
+  auto* o_out = c->add_option("--out", a->out, "append one JSONL record per match (for merge)");
   AddNetOptions(c, &a->net);
   c->callback([=] {
     *run = [=]() -> int {
@@ -174,6 +176,14 @@ void AddServeCommands(CLI::App& app, Handler* run) {
       so.sync_timeout_ms = a->sync_timeout_ms;
       so.stoppage_ms = a->stoppage_ms;
       so.endpoints = a->net.Endpoints();
+      if (!a->scenarios.empty()) {
+        for (const auto* o : {o_matches, o_config, o_out, o_dur}) {
+          if (o->count()) {
+            throw std::invalid_argument(o->get_name() +
+                                        " does not apply to --scenario (the files set the play)");
+          }
+        }
+      }
       if (a->sync && !yellow.external && !blue.external) {
         throw std::invalid_argument("--sync: no side is external, nothing to wait for");
       }

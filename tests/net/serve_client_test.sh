@@ -23,6 +23,29 @@ strip() {  # the record without wall-clock figures
   python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); d.pop("timing"); print(json.dumps(d, sort_keys=True))' "$1"
 }
 
+# Usage errors: exit 2, naming the option.
+refused() {  # refused "message" args...
+  local msg="$1"
+  shift
+  set +e
+  "$bin" "$@" > /dev/null 2> "$dir/err.txt"
+  local rc=$?
+  set -e
+  if [ "$rc" -ne 2 ] || ! grep -q -- "$msg" "$dir/err.txt"; then
+    echo "FAIL: $* -> exit $rc, stderr:"
+    cat "$dir/err.txt"
+    exit 1
+  fi
+}
+sc="$(dirname "$0")/../../scenarios/static_shot_right.yaml"
+refused "'robot' is not external" serve --yellow robot
+refused "--speed: 'fast' is not realtime" serve --speed fast
+refused "--sync: no side is external" serve --yellow fuzzy --blue proportional --sync
+refused "--matches does not apply to --scenario" serve --scenario "$sc" --matches 3
+refused "--out does not apply to --scenario" serve --scenario "$sc" --out x.jsonl
+refused "vision address" serve --vision-addr nowhere
+refused "--defends: 'middle' is not left | right" client --defends middle
+
 play "$dir/a.json" 301 --duration 30 --seed 5
 play "$dir/b.json" 301 --duration 30 --seed 5
 if [ "$(strip "$dir/a.json")" != "$(strip "$dir/b.json")" ]; then
