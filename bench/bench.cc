@@ -43,11 +43,14 @@ io::json RunIdentity(const BenchOptions& b) {
   return io::RunJson(b.match, b.seed, b.matches, b.config_hash);
 }
 
-io::Record RunBenchMatch(const BenchOptions& b, std::int64_t index) {
+io::Record RunBenchMatch(const BenchOptions& b, std::int64_t index,
+                         std::shared_ptr<match::VisionAssetsCache> assets) {
   const MatchOptions o = OptionsForMatch(b.match, index);
   io::Record rec;
   rec.run = RunIdentity(b);
-  rec.result = match::RunMatch(match::BuildMatchConfig(o), MatchSeed(b.seed, index));
+  match::MatchConfig cfg = match::BuildMatchConfig(o);
+  cfg.assets = std::move(assets);
+  rec.result = match::RunMatch(cfg, MatchSeed(b.seed, index));
   rec.result.index = index;
   rec.result.swapped = index % 2 == 1;
   // As it reads back from a JSONL file (figures rounded to 1e-6), so a summary is
@@ -60,8 +63,11 @@ std::vector<io::Record> RunBench(const BenchOptions& b, const std::vector<std::i
   if (b.matches < 1) throw std::invalid_argument("--matches must be >= 1");
   if (b.jobs < 1) throw std::invalid_argument("--jobs must be >= 1");
   ProgressLine progress(static_cast<int>(indices.size()));
+  // One camera configuration for the whole bench: its scene, calibration and
+  // colour table are built by the first match and shared by the others.
+  const auto assets = std::make_shared<match::VisionAssetsCache>();
   auto run = [&](int k) {
-    io::Record r = RunBenchMatch(b, indices[k]);
+    io::Record r = RunBenchMatch(b, indices[k], assets);
     std::ostringstream note;
     note << "last: " << r.result.home.goals << "-" << r.result.away.goals;
     progress.Tick(note.str());

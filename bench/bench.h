@@ -5,11 +5,13 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "io/record.h"
+#include "match/assets.h"
 #include "match/options.h"
 
 namespace sb::bench {
@@ -42,8 +44,10 @@ std::vector<std::int64_t> ShardIndices(int matches, int shard, int count);
 /// The "run" object every record of this benchmark carries (shards share it).
 io::json RunIdentity(const BenchOptions& b);
 
-/// Plays match `index` of the benchmark.
-io::Record RunBenchMatch(const BenchOptions& b, std::int64_t index);
+/// Plays match `index` of the benchmark; vision assets come from `assets` when
+/// given (shared by the bench's matches), else are built for this match.
+io::Record RunBenchMatch(const BenchOptions& b, std::int64_t index,
+                         std::shared_ptr<match::VisionAssetsCache> assets = nullptr);
 
 /// Called (serialised) with each record as its match ends, in completion order.
 using RecordSink = std::function<void(const io::Record&)>;

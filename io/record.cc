@@ -194,7 +194,8 @@ json ToJson(const Record& rec, bool timing) {
   if (timing) {
     j["timing"] = {{"wall_s", R(r.timing.wall_s)},
                    {"realtime_factor", R(r.timing.realtime_factor)},
-                   {"vision_ms_mean", R(r.timing.vision_ms_mean)}};
+                   {"vision_ms_mean", R(r.timing.vision_ms_mean)},
+                   {"windowed_rate", R(r.timing.windowed_rate)}};
   }
   return j;
 }
@@ -236,7 +237,7 @@ Record RecordFromJson(const json& j) {
     if (j.contains("timing")) {
       const json& t = j.at("timing");
       r.timing = {t.at("wall_s").get<double>(), t.at("realtime_factor").get<double>(),
-                  t.at("vision_ms_mean").get<double>()};
+                  t.at("vision_ms_mean").get<double>(), t.value("windowed_rate", 0.0)};
     }
     return rec;
   } catch (const json::exception& e) {

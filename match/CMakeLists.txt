@@ -1,6 +1,7 @@
 # The closed loop only: options, the loop, latency queue, observers, metrics.
 # Files, experiments and pictures live in io/, bench/ and report/.
 add_library(sb_match
+  assets.cc
   match.cc
   metrics.cc
   options.cc

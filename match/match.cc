@@ -32,17 +32,11 @@ using Commands = std::array<WheelCommand, kNumRobots>;
 struct VisionStage {
 #if SB_WITH_OSMESA
   explicit VisionStage(const MatchConfig& cfg, std::uint64_t seed)
-      : renderer(cfg.camera, Derive(seed, kCameraSeedStream)),
-        pipeline(cfg.vision, Fit(cfg, renderer)) {}
+      : assets(cfg.assets ? cfg.assets->Get(cfg) : BuildVisionAssets(cfg)),
+        renderer(cfg.camera, Derive(seed, kCameraSeedStream), assets->scene),
+        pipeline(cfg.vision, assets->calibration, assets->colors) {}
 
-  static vision::Calibration Fit(const MatchConfig& cfg, const camera::Renderer& r) {
-    std::vector<vision::PointPair> pts;
-    for (const auto& p : camera::CalibrationTargets(r)) pts.push_back({p.u, p.v, p.x, p.y, p.z});
-    return vision::Calibration::Fit(
-        pts, cfg.options.calib_model,
-        cv::Size(cfg.camera.model.width_px, cfg.camera.model.height_px));
-  }
-
+  std::shared_ptr<const VisionAssets> assets;
   camera::Renderer renderer;
   vision::VisionPipeline pipeline;
 #else
@@ -54,6 +48,7 @@ struct VisionStage {
   }
   struct NoRenderer {
     camera::Frame Render(const WorldState&) { return {}; }
+    camera::Frame RenderWindows(const WorldState&, const std::vector<cv::Rect>&) { return {}; }
   };
   explicit VisionStage(const MatchConfig&, std::uint64_t) : pipeline(Refuse()) {}
 
@@ -224,7 +219,7 @@ MatchResult RunMatch(const MatchConfig& cfg, std::uint64_t seed, MatchObserver* 
 
   res.half_kickoffs.push_back(w.first_kickoff);
   std::vector<double> ball_err, robot_err, heading_err;
-  int processed = 0, ball_found = 0, window_hits = 0;
+  int processed = 0, ball_found = 0, window_hits = 0, windowed = 0;
   double vision_ms = 0.0;
   const bool want_frames = observer && observer->WantsFrames();
 
@@ -249,14 +244,25 @@ MatchResult RunMatch(const MatchConfig& cfg, std::uint64_t seed, MatchObserver* 
     cv::Mat overlay;
     std::optional<vision::Detections> det;
     if (vision_mode) {
-      camera::Frame frame = vis->renderer.Render(w);
+      std::optional<cv::Point2d> hint;
+      if (predictor->initialized()) {
+        const BallState p = predictor->PredictAt(t);
+        hint = vis->pipeline.calibration().WorldToImage({p.pos.x, p.pos.y, ball_r});
+      }
+      // Tracking: render only what the vision will look at; a search that needs
+      // more (lost, re-acquiring) gets the full frame, whose pixels are the same.
+      const auto windows =
+          cfg.windowed_render && !want_frames ? vis->pipeline.PlannedWindows(hint) : std::nullopt;
+      camera::Frame frame =
+          windows ? vis->renderer.RenderWindows(w, *windows) : vis->renderer.Render(w);
       if (!frame.dropped) {
-        std::optional<cv::Point2d> hint;
-        if (predictor->initialized()) {
-          const BallState p = predictor->PredictAt(t);
-          hint = vis->pipeline.calibration().WorldToImage({p.pos.x, p.pos.y, ball_r});
+        det = vis->pipeline.Process(frame.bgr, t, hint, &frame.valid);
+        if (det->incomplete) {
+          frame = vis->renderer.Render(w);
+          det = vis->pipeline.Process(frame.bgr, t, hint);
+        } else if (windows) {
+          ++windowed;
         }
-        det = vis->pipeline.Process(frame.bgr, t, hint);
         vision_ms += det->elapsed_ms;
         info.measured = true;
         if (det->ball.found) info.ball_measured = det->ball.world;
@@ -448,6 +454,7 @@ MatchResult RunMatch(const MatchConfig& cfg, std::uint64_t seed, MatchObserver* 
   tm.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   tm.realtime_factor = tm.wall_s > 0 ? o.duration_s / tm.wall_s : 0.0;
   tm.vision_ms_mean = processed > 0 && vision_mode ? vision_ms / processed : 0.0;
+  tm.windowed_rate = processed > 0 ? static_cast<double>(windowed) / processed : 0.0;
   return res;
 }
 

@@ -5,8 +5,11 @@
 #include <cstdint>
 #include <string>
 
+#include <memory>
+
 #include "controller/motion.h"
 #include "controller/strategy.h"
+#include "match/assets.h"
 #include "match/observer.h"
 #include "match/options.h"
 #include "match/result.h"
@@ -35,6 +38,12 @@ struct MatchConfig {
   controller::StrategyConfig strategy;  ///< both teams' strategy
   controller::MotionLimits limits;      ///< motion controller limits
   bool collect_rule_stats = false;      ///< fill MatchResult::rule_stats (fuzzy teams)
+  /// Optional (vision mode): where the static scene, calibration and colour table
+  /// come from, shared with other matches; null builds them for this match alone.
+  std::shared_ptr<VisionAssetsCache> assets;
+  /// Vision mode: render only the tiles the vision will read while it tracks
+  /// (same detections as full frames; false renders every frame whole).
+  bool windowed_render = true;
 };
 
 /// Defaults of every module with the options applied (camera overrides,

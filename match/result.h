@@ -59,6 +59,7 @@ struct Timing {
   double wall_s = 0.0;           ///< wall time of the match
   double realtime_factor = 0.0;  ///< duration / wall time
   double vision_ms_mean = 0.0;   ///< mean vision time per processed frame
+  double windowed_rate = 0.0;    ///< processed frames rendered windowed (the rest whole)
 };
 
 /// Everything one match reports.

@@ -5,10 +5,12 @@
 
 namespace sb::vision {
 
-void BlobFinder::Begin(const cv::Mat& bgr, const ColorTable* table) {
+void BlobFinder::Begin(const cv::Mat& bgr, const ColorTable* table, const TileMask* valid) {
   CV_Assert(bgr.type() == CV_8UC3 && table != nullptr);
   bgr_ = &bgr;
   table_ = table;
+  valid_ = valid && !valid->all() ? valid : nullptr;
+  incomplete_ = false;
   const std::size_t n = static_cast<std::size_t>(bgr.rows) * static_cast<std::size_t>(bgr.cols);
   const std::uint64_t next = static_cast<std::uint64_t>(base_) + blobs_.size() + 1;
   if (label_.size() != n || next + n >= 0xffffffffull) {
@@ -38,6 +40,10 @@ std::vector<int> BlobFinder::Find(cv::Rect window, double step, unsigned class_m
     const std::uint32_t* lab = &label_[static_cast<std::size_t>(y) * cols];
     touched_ += static_cast<std::int64_t>(xs.size());
     for (const int x : xs) {
+      if (valid_ && !valid_->Covers(x, y)) {
+        incomplete_ = true;
+        continue;
+      }
       const ColorClass c = table_->Classify(row + 3 * x);
       if (c == ColorClass::kNone || !(class_mask & ClassBit(c))) continue;
       const int b = lab[x] >= base_ ? static_cast<int>(lab[x] - base_) : Grow(x, y, c, max_area);
@@ -84,6 +90,10 @@ int BlobFinder::Grow(int x0, int y0, ColorClass c, int max_area) {
   auto visit = [&](int x, int y) {
     const std::size_t j = static_cast<std::size_t>(y) * cols + x;
     if (label_[j] >= base_) return;
+    if (valid_ && !valid_->Covers(x, y)) {
+      incomplete_ = true;
+      return;
+    }
     ++touched_;
     if (table_->Classify(data + static_cast<std::size_t>(y) * step + 3 * x) != c) return;
     label_[j] = mine;

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "common/tile_mask.h"
 #include "vision/colors.h"
 
 namespace sb::vision {
@@ -32,8 +33,13 @@ constexpr unsigned ClassBit(ColorClass c) { return 1u << static_cast<unsigned>(c
 /// windows never grow a region twice.
 class BlobFinder {
  public:
-  /// Starts a new frame (the image must outlive the following Find calls).
-  void Begin(const cv::Mat& bgr, const ColorTable* table);
+  /// Starts a new frame (the image and mask must outlive the following Find
+  /// calls). Pixels outside `valid` (null: none) are never classified: a seed
+  /// or growth step that needs one marks the frame incomplete() instead.
+  void Begin(const cv::Mat& bgr, const ColorTable* table, const TileMask* valid = nullptr);
+
+  /// True when a Find since Begin needed a pixel outside the valid tiles.
+  bool incomplete() const { return incomplete_; }
 
   /// Seeds every `step` pixels inside `window` (clipped to the image); grows
   /// regions of the classes in `class_mask` with at most `max_area` pixels.
@@ -60,6 +66,8 @@ class BlobFinder {
 
   const cv::Mat* bgr_ = nullptr;
   const ColorTable* table_ = nullptr;
+  const TileMask* valid_ = nullptr;  ///< null: every pixel valid
+  bool incomplete_ = false;
   std::uint32_t base_ = 1;
   std::vector<std::uint32_t> label_;
   std::vector<cv::Point> stack_;

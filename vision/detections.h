@@ -67,6 +67,9 @@ struct Detections {
   double elapsed_ms = 0;                          ///< wall time spent in Process
   double ball_ms = 0;                             ///< part of it spent on the ball
   bool robot_fallback = false;                    ///< a robot full-frame search ran
+  /// The search needed pixels outside the frame's valid tiles: nothing else here
+  /// is meaningful and the pipeline kept its state; process a full frame instead.
+  bool incomplete = false;
 };
 
 }  // namespace sb::vision

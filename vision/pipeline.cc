@@ -53,11 +53,19 @@ cv::Scalar TeamBgr(TeamColor t) {
 }  // namespace
 
 VisionPipeline::VisionPipeline(const VisionConfig& config, Calibration calibration)
+    : VisionPipeline(config, std::move(calibration),
+                     std::make_shared<const ColorTable>(Validated(config).colors)) {}
+
+VisionPipeline::VisionPipeline(const VisionConfig& config, Calibration calibration,
+                               std::shared_ptr<const ColorTable> table)
     : config_(Validated(config)),
       calib_(std::move(calibration)),
-      table_(config_.colors),
+      table_(std::move(table)),
       ball_(config_, calib_),
       robots_(config_, calib_) {
+  if (!table_ || !(table_->classes() == config_.colors)) {
+    throw std::invalid_argument("VisionPipeline: colour table built from other colour classes");
+  }
   Reset();
 }
 
@@ -69,8 +77,31 @@ void VisionPipeline::Reset() {
   }
 }
 
+namespace {
+
+std::optional<cv::Point2d> Finite(std::optional<cv::Point2d> p) {
+  if (p && !(std::isfinite(p->x) && std::isfinite(p->y))) p.reset();  // NaN: no prediction
+  return p;
+}
+
+}  // namespace
+
+std::optional<std::vector<cv::Rect>> VisionPipeline::PlannedWindows(
+    std::optional<cv::Point2d> predicted_ball_px) const {
+  predicted_ball_px = Finite(predicted_ball_px);
+  const std::optional<cv::Point2d> centre = predicted_ball_px ? predicted_ball_px : last_ball_px_;
+  if (!config_.use_windows || !centre) return std::nullopt;
+  std::vector<cv::Rect> out{ball_.WindowAt(*centre)};
+  for (const RobotDetection& r : last_robots_) {
+    if (!r.found) return std::nullopt;
+    out.push_back(robots_.WindowAt(r.pose));
+  }
+  return out;
+}
+
 Detections VisionPipeline::Process(const cv::Mat& bgr, double time_s,
-                                   std::optional<cv::Point2d> predicted_ball_px) {
+                                   std::optional<cv::Point2d> predicted_ball_px,
+                                   const TileMask* valid) {
   if (bgr.empty() || bgr.type() != CV_8UC3) {
     throw std::invalid_argument("VisionPipeline::Process: expected a non-empty 8-bit BGR image");
   }
@@ -80,15 +111,12 @@ Detections VisionPipeline::Process(const cv::Mat& bgr, double time_s,
                                 std::to_string(calib_.image_size().width) + "x" +
                                 std::to_string(calib_.image_size().height));
   }
-  if (predicted_ball_px &&
-      !(std::isfinite(predicted_ball_px->x) && std::isfinite(predicted_ball_px->y))) {
-    predicted_ball_px.reset();  // a NaN prediction is no prediction
-  }
+  predicted_ball_px = Finite(predicted_ball_px);
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   Detections d;
   d.time_s = time_s;
-  finder_.Begin(bgr, &table_);
+  finder_.Begin(bgr, table_.get(), valid);
   const std::optional<cv::Point2d> centre = predicted_ball_px ? predicted_ball_px : last_ball_px_;
   d.ball = ball_.Detect(&finder_, centre);
   const auto t1 = Clock::now();
@@ -96,6 +124,12 @@ Detections VisionPipeline::Process(const cv::Mat& bgr, double time_s,
   const auto t2 = Clock::now();
   d.ball_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
   d.elapsed_ms = std::chrono::duration<double, std::milli>(t2 - t0).count();
+  if (finder_.incomplete()) {
+    Detections none;
+    none.time_s = time_s;
+    none.incomplete = true;
+    return none;
+  }
   for (const RobotDetection& r : d.robots) d.robot_fallback = d.robot_fallback || r.fallback;
   if (d.ball.found) {
     last_ball_px_ = d.ball.px;

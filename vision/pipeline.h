@@ -4,8 +4,11 @@
 
 #include <opencv2/core.hpp>
 
+#include <memory>
 #include <optional>
+#include <vector>
 
+#include "common/tile_mask.h"
 #include "vision/ball_detector.h"
 #include "vision/blobs.h"
 #include "vision/calibration.h"
@@ -20,12 +23,25 @@ class VisionPipeline {
  public:
   /// Validates the config (std::invalid_argument) and builds the colour table.
   VisionPipeline(const VisionConfig& config, Calibration calibration);
+  /// Same, with a colour table built before for config.colors (shared read-only
+  /// between pipelines; std::invalid_argument when built from other classes).
+  VisionPipeline(const VisionConfig& config, Calibration calibration,
+                 std::shared_ptr<const ColorTable> table);
 
   /// Processes one CV_8UC3 frame of the calibration's image size (else
   /// std::invalid_argument). The ball window is centred on
   /// `predicted_ball_px` when given, else on the last detection.
+  /// `valid` (optional) marks the rendered tiles of a windowed frame: a search
+  /// needing any other pixel returns Detections::incomplete and changes nothing.
   Detections Process(const cv::Mat& bgr, double time_s,
-                     std::optional<cv::Point2d> predicted_ball_px = std::nullopt);
+                     std::optional<cv::Point2d> predicted_ball_px = std::nullopt,
+                     const TileMask* valid = nullptr);
+
+  /// The windows the next Process call will search first (the ball's eq. (3)
+  /// window and one per robot), or nullopt when it will search the whole frame
+  /// (windows off, ball lost, or a robot missing last frame).
+  std::optional<std::vector<cv::Rect>> PlannedWindows(
+      std::optional<cv::Point2d> predicted_ball_px) const;
 
   /// Draws windows, detections, ids and headings onto a BGR image.
   void DrawOverlay(cv::Mat& bgr, const Detections& d) const;
@@ -40,12 +56,12 @@ class VisionPipeline {
   /// The ball detector (eq. (3) window geometry).
   const BallDetector& ball_detector() const { return ball_; }
   /// The colour lookup table.
-  const ColorTable& color_table() const { return table_; }
+  const ColorTable& color_table() const { return *table_; }
 
  private:
   VisionConfig config_;
   Calibration calib_;
-  ColorTable table_;
+  std::shared_ptr<const ColorTable> table_;
   BallDetector ball_;
   RobotDetector robots_;
   BlobFinder finder_;

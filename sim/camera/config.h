@@ -9,6 +9,7 @@
 #include <opencv2/core.hpp>
 
 #include "common/field.h"
+#include "common/tile_mask.h"
 #include "common/types.h"
 
 namespace sb::camera {
@@ -75,6 +76,7 @@ struct Frame {
   cv::Mat bgr;                    ///< CV_8UC3 image; empty when dropped
   std::int64_t capture_tick = 0;  ///< tick of the WorldState it shows
   bool dropped = false;           ///< true: the frame never arrived (bgr is empty)
+  TileMask valid;                 ///< tiles of bgr that were rendered (empty: all of it)
 };
 
 /// A landmark with its exact pixel: world (x, y, z) metres, pixel (u, v).

@@ -7,10 +7,12 @@
 #include <cstring>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include <opencv2/imgproc.hpp>
 
 #include "common/angle.h"
+#include "common/hash.h"
 #include "common/rng.h"
 #include "sim/camera/camera_geometry.h"
 
@@ -46,32 +48,61 @@ struct Body {
   int samples = 1;  ///< time samples it needs
 };
 
+/// p <- sat(round(p * gq / 128) + nz) over n bytes (nz null: no noise).
+void ApplyGainAndNoise(std::uint8_t* px, const std::int8_t* nz, size_t n, std::uint16_t gq16) {
+  if (nz) {
+    for (size_t i = 0; i < n; ++i) {
+      const auto p = static_cast<std::uint16_t>(px[i]);
+      const auto scaled = static_cast<std::int16_t>(static_cast<std::uint16_t>(p * gq16 + 64) >> 7);
+      const auto val = static_cast<std::int16_t>(scaled + nz[i]);
+      px[i] = static_cast<std::uint8_t>(val < 0 ? 0 : (val > 255 ? 255 : val));
+    }
+  } else {
+    for (size_t i = 0; i < n; ++i) {
+      const auto p = static_cast<std::uint16_t>(px[i]);
+      const auto val = static_cast<std::uint16_t>(static_cast<std::uint16_t>(p * gq16 + 64) >> 7);
+      px[i] = static_cast<std::uint8_t>(val > 255 ? 255 : val);
+    }
+  }
+}
+
 }  // namespace
 
-struct Renderer::Impl {
-  CameraConfig cfg;
-  std::uint64_t seed = 0;
+/// See renderer.h. Everything here is written once, in BuildStaticScene.
+class StaticScene {
+ public:
+  CameraConfig cfg;  ///< the config it was built from (its key fields are what count)
+  std::uint64_t key = 0;
   CameraGeometry geom;
   cv::Mat background;              ///< CV_8UC3, distorted + vignetted static scene
   cv::Mat gain;                    ///< CV_32F vignetting / lighting gain (empty: none)
   std::vector<float> rays;         ///< (W+1)(H+1) x 3 world ray directions at pixel corners
   std::vector<std::int8_t> noise;  ///< bank of quantised N(0, sigma) samples, 2 frames long
-  cv::Vec3f colors[10];  ///< float palette: 0 ball, 1 yellow, 2 blue, 3..5 id, 6 top, 7 side
-  double half = 0, height = 0, patch_half = 0, patch_off = 0, radius = 0;
 
   void BuildBackground();
   void BuildRays();
   void BuildGain();
   void BuildNoise();
+};
+
+struct Renderer::Impl {
+  CameraConfig cfg;
+  std::uint64_t seed = 0;
+  std::shared_ptr<const StaticScene> scene;
+  const StaticScene* sc = nullptr;  ///< scene.get()
+  cv::Vec3f colors[10];  ///< float palette: 0 ball, 1 yellow, 2 blue, 3..5 id, 6 top, 7 side
+  double half = 0, height = 0, patch_half = 0, patch_off = 0, radius = 0;
+
   bool ProjectSafe(const Vec3& w, cv::Point2d* px) const;
   void BodyRoi(Body* b) const;
   BodySample SampleAt(const Body& b, double tau) const;
   void DrawRoi(const cv::Rect& roi, const std::vector<const Body*>& bodies, cv::Mat* out) const;
   void Shade(const BodySample& s, int kind, const double o[3], const double d[3],
              const RayPlanes& rp, double* best_t, cv::Vec3f* color) const;
+  Frame Draw(const WorldState& state, const std::vector<cv::Rect>* windows) const;
 };
 
-void Renderer::Impl::BuildBackground() {
+void StaticScene::BuildBackground() {
   const int w = geom.width, h = geom.height;
   const int ss = 2;  // supersampled once, box-filtered: anti-aliased lines
   if (!geom.distorted()) {
@@ -111,7 +142,7 @@ void Renderer::Impl::BuildBackground() {
   cv::remap(src, background, mx, my, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
 }
 
-void Renderer::Impl::BuildRays() {
+void StaticScene::BuildRays() {
   const int w = geom.width, h = geom.height;
   rays.resize(static_cast<size_t>(w + 1) * (h + 1) * 3);
   for (int j = 0; j <= h; ++j) {
@@ -127,7 +158,7 @@ void Renderer::Impl::BuildRays() {
   }
 }
 
-void Renderer::Impl::BuildGain() {
+void StaticScene::BuildGain() {
   const Imperfections& im = cfg.imperfections;
   if (im.vignetting == 0.0 && im.lighting_gradient == 0.0) return;
   const int w = geom.width, h = geom.height;
@@ -149,13 +180,15 @@ void Renderer::Impl::BuildGain() {
   f.convertTo(background, CV_8UC3);  // rounds and saturates
 }
 
-void Renderer::Impl::BuildNoise() {
+void StaticScene::BuildNoise() {
   const double sigma = cfg.imperfections.noise_sigma;
   if (sigma == 0.0) return;
-  // A bank two frames long; each frame reads a window at a random offset.
-  // Each frame's noise is i.i.d. N(0, sigma) per sample (quantised); frames
-  // share shifted windows, so noise is not independent between frames.
-  Rng rng(Derive(Derive(seed, kImperfectionStream), 0xB0A4ull));
+  // A bank two frames long; each frame reads a window at an offset drawn from
+  // (seed, tick), so pixel i of a frame is bank[offset + i] whatever else is
+  // drawn. Each frame's noise is i.i.d. N(0, sigma) per sample (quantised);
+  // frames share shifted windows, so noise is not independent between frames.
+  // The bank itself depends on sigma only, so every match shares it.
+  Rng rng(Derive(kImperfectionStream, 0xB0A4ull));
   const size_t n = static_cast<size_t>(geom.width) * geom.height * 3 * 2;
   noise.resize(n);
   auto quantise = [&](double g) {
@@ -172,9 +205,9 @@ void Renderer::Impl::BuildNoise() {
 }
 
 bool Renderer::Impl::ProjectSafe(const Vec3& w, cv::Point2d* px) const {
-  const Vec3 p = geom.ToCamera(w);
+  const Vec3 p = sc->geom.ToCamera(w);
   if (!(p.z > 1e-6)) return false;
-  *px = geom.NormToPixel(p.x / p.z, p.y / p.z);
+  *px = sc->geom.NormToPixel(p.x / p.z, p.y / p.z);
   return true;
 }
 
@@ -222,20 +255,21 @@ void Renderer::Impl::BodyRoi(Body* b) const {
       last = c;
     }
   }
-  if (!any || umax < -2 || vmax < -2 || umin > geom.width + 1 || vmin > geom.height + 1) {
+  if (!any || umax < -2 || vmax < -2 || umin > sc->geom.width + 1 || vmin > sc->geom.height + 1) {
     b->roi = cv::Rect();
     return;
   }
   const int pad = 2;  // distortion bends the box edges between the corners
   const int u0 = std::max(0, static_cast<int>(std::floor(umin)) - pad);
   const int v0 = std::max(0, static_cast<int>(std::floor(vmin)) - pad);
-  const int u1 = std::min(geom.width, static_cast<int>(std::ceil(umax)) + pad + 1);
-  const int v1 = std::min(geom.height, static_cast<int>(std::ceil(vmax)) + pad + 1);
+  const int u1 = std::min(sc->geom.width, static_cast<int>(std::ceil(umax)) + pad + 1);
+  const int v1 = std::min(sc->geom.height, static_cast<int>(std::ceil(vmax)) + pad + 1);
   b->roi = (u1 > u0 && v1 > v0) ? cv::Rect(u0, v0, u1 - u0, v1 - v0) : cv::Rect();
   // Time samples: about one per pixel of smear (centre travel plus the
   // rotation of the box corners), capped.
   double smear = std::hypot(last.x - first.x, last.y - first.y);
-  if (!b->sphere) smear += std::abs(b->twist.omega) * e * half * std::sqrt(2.0) * geom.f / geom.c.z;
+  if (!b->sphere)
+    smear += std::abs(b->twist.omega) * e * half * std::sqrt(2.0) * sc->geom.f / sc->geom.c.z;
   const int cap = cfg.imperfections.max_blur_samples;
   b->samples = std::clamp(static_cast<int>(std::ceil(smear / kSmearPxPerSample)), 1, cap);
 }
@@ -328,8 +362,8 @@ void Renderer::Impl::DrawRoi(const cv::Rect& roi, const std::vector<const Body*>
   const int gw = roi.width + 1, gh = roi.height + 1;
   std::vector<cv::Vec4f> acc(static_cast<size_t>(gw) * gh, cv::Vec4f(0, 0, 0, 0));  // b, g, r, hits
   std::vector<char> inside(nb);
-  const int w1 = geom.width + 1;
-  const double o[3] = {geom.c.x, geom.c.y, geom.c.z};
+  const int w1 = sc->geom.width + 1;
+  const double o[3] = {sc->geom.c.x, sc->geom.c.y, sc->geom.c.z};
   for (int j = 0; j < gh; ++j) {
     const int cv_ = roi.y + j;
     for (int i = 0; i < gw; ++i) {
@@ -340,7 +374,7 @@ void Renderer::Impl::DrawRoi(const cv::Rect& roi, const std::vector<const Body*>
         inside[b] = static_cast<char>(cu >= r.x && cu <= r.x + r.width && cv_ >= r.y &&
                                       cv_ <= r.y + r.height);
       }
-      const float* rf = &rays[(static_cast<size_t>(cv_) * w1 + cu) * 3];
+      const float* rf = &sc->rays[(static_cast<size_t>(cv_) * w1 + cu) * 3];
       const double d[3] = {rf[0], rf[1], rf[2]};
       if (!(d[2] < 0.0)) continue;  // bodies are below the camera: upward rays miss them
       RayPlanes rp;
@@ -366,9 +400,9 @@ void Renderer::Impl::DrawRoi(const cv::Rect& roi, const std::vector<const Body*>
   const float inv = 1.0f / static_cast<float>(4 * mt);
   for (int y = 0; y < roi.height; ++y) {
     const int v = roi.y + y;
-    const cv::Vec3b* bg = background.ptr<cv::Vec3b>(v);
+    const cv::Vec3b* bg = sc->background.ptr<cv::Vec3b>(v);
     cv::Vec3b* dst = out->ptr<cv::Vec3b>(v);
-    const float* g = gain.empty() ? nullptr : gain.ptr<float>(v);
+    const float* g = sc->gain.empty() ? nullptr : sc->gain.ptr<float>(v);
     const cv::Vec4f* a0 = &acc[static_cast<size_t>(y) * gw];
     const cv::Vec4f* a1 = a0 + gw;
     for (int x = 0; x < roi.width; ++x) {
@@ -385,13 +419,58 @@ void Renderer::Impl::DrawRoi(const cv::Rect& roi, const std::vector<const Body*>
   }
 }
 
+std::uint64_t StaticSceneKey(const CameraConfig& c) {
+  Fnv1a h;
+  const CameraModel& m = c.model;
+  h.Add(static_cast<std::uint64_t>(m.width_px));
+  h.Add(static_cast<std::uint64_t>(m.height_px));
+  for (double v : {m.position.x, m.position.y, m.position.z, m.tilt_deg, m.roll_deg, m.yaw_deg,
+                   m.fov_y_deg, m.k1, m.k2}) {
+    h.Add(v);
+  }
+  const Palette& p = c.palette;
+  for (const cv::Vec3b& v : {p.field, p.line, p.wall, p.wall_top, p.surround}) {
+    h.Add(static_cast<std::uint64_t>(v[0] | v[1] << 8 | v[2] << 16));
+  }
+  const FieldGeometry& f = c.field;
+  for (double v : {f.length_m, f.width_m, f.wall_height_m, f.wall_thickness_m, f.corner_m,
+                   f.goal_width_m, f.goal_depth_m, f.goal_area_width_m, f.goal_area_depth_m,
+                   f.center_circle_radius_m, f.line_width_m}) {
+    h.Add(v);
+  }
+  const Imperfections& im = c.imperfections;
+  for (double v : {im.vignetting, im.lighting_gradient, im.noise_sigma}) h.Add(v);
+  return h.value();
+}
+
+std::shared_ptr<const StaticScene> BuildStaticScene(const CameraConfig& config) {
+  config.Validate();
+  auto s = std::make_shared<StaticScene>();
+  s->cfg = config;
+  s->key = StaticSceneKey(config);
+  s->geom = CameraGeometry::From(config.model);
+  s->BuildBackground();
+  s->BuildRays();
+  s->BuildGain();
+  s->BuildNoise();
+  return s;
+}
+
 Renderer::Renderer(const CameraConfig& config, std::uint64_t seed)
+    : Renderer(config, seed, BuildStaticScene(config)) {}
+
+Renderer::Renderer(const CameraConfig& config, std::uint64_t seed,
+                   std::shared_ptr<const StaticScene> scene)
     : impl_(std::make_unique<Impl>()) {
   config.Validate();
+  if (!scene || scene->key != StaticSceneKey(config)) {
+    throw std::invalid_argument("Renderer: static scene built for another camera config");
+  }
   Impl& m = *impl_;
   m.cfg = config;
   m.seed = seed;
-  m.geom = CameraGeometry::From(config.model);
+  m.scene = std::move(scene);
+  m.sc = m.scene.get();
   m.half = 0.5 * config.robot.size_m;
   m.height = config.robot.size_m;
   m.patch_half = 0.5 * config.patch_size_m;
@@ -401,18 +480,14 @@ Renderer::Renderer(const CameraConfig& config, std::uint64_t seed)
   const cv::Vec3b list[8] = {p.ball,  p.yellow, p.blue,      p.id[0],
                              p.id[1], p.id[2],  p.robot_top, p.robot_side};
   for (int i = 0; i < 8; ++i) m.colors[i] = cv::Vec3f(list[i][0], list[i][1], list[i][2]);
-  m.BuildBackground();
-  m.BuildRays();
-  m.BuildGain();
-  m.BuildNoise();
 }
 
 Renderer::~Renderer() = default;
 Renderer::Renderer(Renderer&&) noexcept = default;
 Renderer& Renderer::operator=(Renderer&&) noexcept = default;
 
-Frame Renderer::Render(const WorldState& state) {
-  const Impl& m = *impl_;
+Frame Renderer::Impl::Draw(const WorldState& state, const std::vector<cv::Rect>* windows) const {
+  const Impl& m = *this;
   auto finite = [](double v) { return std::isfinite(v); };
   for (int i = 0; i < kNumRobots; ++i) {
     const RobotState& r = state.robots[i];
@@ -439,7 +514,6 @@ Frame Renderer::Render(const WorldState& state) {
     frame.dropped = true;
     return frame;
   }
-  frame.bgr = m.background.clone();
 
   // Bodies and their pixel boxes over the exposure.
   std::vector<Body> bodies;
@@ -463,11 +537,67 @@ Frame Renderer::Render(const WorldState& state) {
     bodies.push_back(b);
   }
   for (Body& b : bodies) m.BodyRoi(&b);
+
+  // Which pixels to fill: all, or the windows' tiles grown by the whole box
+  // (plus the 1-pixel ring region growing looks at) of every body reaching
+  // them, until no other body reaches the grown set.
+  const int w = m.sc->geom.width, h = m.sc->geom.height;
+  std::vector<char> drawn(bodies.size(), 1);
+  if (windows) {
+    frame.valid = TileMask(w, h);
+    for (const cv::Rect& r : *windows) {
+      const cv::Rect c = r & cv::Rect(0, 0, w, h);
+      if (!c.empty()) frame.valid.Add(c.x, c.y, c.x + c.width, c.y + c.height);
+    }
+    std::fill(drawn.begin(), drawn.end(), 0);
+    for (bool grew = true; grew;) {
+      grew = false;
+      for (size_t i = 0; i < bodies.size(); ++i) {
+        const cv::Rect& r = bodies[i].roi;
+        if (drawn[i] || r.empty()) continue;
+        if (!frame.valid.Any(r.x - 1, r.y - 1, r.x + r.width + 1, r.y + r.height + 1)) continue;
+        frame.valid.Add(r.x - 1, r.y - 1, r.x + r.width + 1, r.y + r.height + 1);
+        drawn[i] = 1;
+        grew = true;
+      }
+    }
+  }
+  // Byte runs [begin, end) of the frame to fill, row by row.
+  std::vector<std::pair<size_t, size_t>> runs;
+  if (windows) {
+    constexpr int kT = TileMask::kTile;
+    for (int r = 0; r < frame.valid.rows(); ++r) {
+      for (int c = 0; c < frame.valid.cols();) {
+        if (!frame.valid.Tile(c, r)) {
+          ++c;
+          continue;
+        }
+        int c1 = c;
+        while (c1 < frame.valid.cols() && frame.valid.Tile(c1, r)) ++c1;
+        const int u0 = c * kT, u1 = std::min(w, c1 * kT);
+        for (int v = r * kT; v < std::min(h, (r + 1) * kT); ++v) {
+          runs.emplace_back((static_cast<size_t>(v) * w + u0) * 3,
+                            (static_cast<size_t>(v) * w + u1) * 3);
+        }
+        c = c1;
+      }
+    }
+    frame.bgr.create(h, w, CV_8UC3);
+    for (const auto& [r0, r1] : runs) {
+      std::memcpy(frame.bgr.data + r0, m.sc->background.data + r0, r1 - r0);
+    }
+  } else {
+    frame.bgr = m.sc->background.clone();
+    runs.emplace_back(0, frame.bgr.total() * 3);
+  }
+
   // Each pixel is recomputed from the background with every body whose box
-  // covers it, so overlapping boxes give the same answer twice (idempotent).
+  // covers it, so overlapping boxes give the same answer twice (idempotent),
+  // and a body's pixels do not depend on which other bodies were drawn.
   std::vector<const Body*> near;
-  for (const Body& b : bodies) {
-    if (b.roi.empty()) continue;
+  for (size_t bi = 0; bi < bodies.size(); ++bi) {
+    const Body& b = bodies[bi];
+    if (b.roi.empty() || !drawn[bi]) continue;
     near.clear();
     for (const Body& o : bodies) {
       if (!o.roi.empty() && (o.roi & b.roi).area() > 0) near.push_back(&o);
@@ -475,44 +605,41 @@ Frame Renderer::Render(const WorldState& state) {
     m.DrawRoi(b.roi, near, &frame.bgr);
   }
 
-  // Global flicker and pixel noise in one pass (fixed point, saturating).
-  const bool noisy = !m.noise.empty();
+  // Global flicker and pixel noise in one pass (fixed point, saturating). Byte
+  // i of the frame always takes noise sample nz[i]: the same in any run.
+  const bool noisy = !m.sc->noise.empty();
   const bool flick = im.flicker > 0;
   if (noisy || flick) {
     const double g = flick ? std::clamp(1.0 + im.flicker * flicker_g, 0.5, 1.5) : 1.0;
-    const size_t n = frame.bgr.total() * 3;
-    std::uint8_t* px = frame.bgr.data;
+    const size_t n = static_cast<size_t>(w) * h * 3;
     // Gain in 1/128 steps so p * gq stays in 16 bits (gq <= 192); the loops vectorise.
     const auto gq16 = static_cast<std::uint16_t>(std::lround(g * 128.0));
-    if (noisy) {
-      const std::int8_t* nz = m.noise.data() + noise_off % (m.noise.size() - n + 1);
-      for (size_t i = 0; i < n; ++i) {
-        const auto p = static_cast<std::uint16_t>(px[i]);
-        const auto scaled =
-            static_cast<std::int16_t>(static_cast<std::uint16_t>(p * gq16 + 64) >> 7);
-        const auto val = static_cast<std::int16_t>(scaled + nz[i]);
-        px[i] = static_cast<std::uint8_t>(val < 0 ? 0 : (val > 255 ? 255 : val));
-      }
-    } else {
-      for (size_t i = 0; i < n; ++i) {
-        const auto p = static_cast<std::uint16_t>(px[i]);
-        const auto val = static_cast<std::uint16_t>(static_cast<std::uint16_t>(p * gq16 + 64) >> 7);
-        px[i] = static_cast<std::uint8_t>(val > 255 ? 255 : val);
-      }
+    const std::int8_t* nz0 =
+        noisy ? m.sc->noise.data() + noise_off % (m.sc->noise.size() - n + 1) : nullptr;
+    for (const auto& [r0, r1] : runs) {
+      std::uint8_t* px = frame.bgr.data + r0;
+      const size_t len = r1 - r0;
+      ApplyGainAndNoise(px, noisy ? nz0 + r0 : nullptr, len, gq16);
     }
   }
   return frame;
 }
 
+Frame Renderer::Render(const WorldState& state) { return impl_->Draw(state, nullptr); }
+
+Frame Renderer::RenderWindows(const WorldState& state, const std::vector<cv::Rect>& windows) {
+  return impl_->Draw(state, &windows);
+}
+
 cv::Point2d Renderer::Project(const Vec3& world) const {
-  const Vec3 p = impl_->geom.ToCamera(world);
+  const Vec3 p = impl_->sc->geom.ToCamera(world);
   if (!(p.z > 1e-9)) throw std::invalid_argument("Project: point is behind the camera");
-  return impl_->geom.NormToPixel(p.x / p.z, p.y / p.z);
+  return impl_->sc->geom.NormToPixel(p.x / p.z, p.y / p.z);
 }
 
 const CameraConfig& Renderer::config() const { return impl_->cfg; }
 std::uint64_t Renderer::seed() const { return impl_->seed; }
-const cv::Mat& Renderer::background() const { return impl_->background; }
+const cv::Mat& Renderer::background() const { return impl_->sc->background; }
 
 std::vector<CalibrationPoint> CalibrationTargets(const Renderer& renderer) {
   std::vector<CalibrationPoint> out;

@@ -19,14 +19,32 @@
 
 namespace sb::camera {
 
-/// Off-screen renderer. One OSMesa context per object (used while the static
-/// scene is built in the constructor). Not thread-safe; use one per thread.
+/// What a camera configuration fixes for every frame and every seed: the static
+/// pitch picture (OSMesa, distorted, vignetted), the per-pixel ray table, the gain
+/// map and the noise bank. Immutable once built, so one copy serves any number of
+/// renderers on any number of threads without a lock.
+class StaticScene;
+
+/// Hash of the configuration fields a StaticScene depends on (model, palette,
+/// field, vignetting, lighting gradient, noise sigma): equal keys, same scene.
+std::uint64_t StaticSceneKey(const CameraConfig& config);
+
+/// Validates the config and builds its static scene (std::invalid_argument on a
+/// bad config, std::runtime_error when OSMesa fails).
+std::shared_ptr<const StaticScene> BuildStaticScene(const CameraConfig& config);
+
+/// Off-screen renderer. Holds a shared, read-only StaticScene and its own seed.
+/// Not thread-safe; use one per thread (they may share one StaticScene).
 class Renderer {
  public:
   /// Validates the config, rasterises the static scene with OSMesa and
   /// precomputes rays, gain map and noise bank. Throws std::invalid_argument
   /// on a bad config, std::runtime_error when OSMesa fails.
   Renderer(const CameraConfig& config, std::uint64_t seed);
+  /// Same, on a static scene built before (BuildStaticScene) for a config with the
+  /// same StaticSceneKey (else std::invalid_argument): no GL, no per-renderer tables.
+  Renderer(const CameraConfig& config, std::uint64_t seed,
+           std::shared_ptr<const StaticScene> scene);
   /// Releases the caches.
   ~Renderer();
   Renderer(const Renderer&) = delete;
@@ -40,6 +58,12 @@ class Renderer {
   /// (seed, state): same inputs give identical bytes. Throws
   /// std::invalid_argument on a non-finite pose or ball.
   Frame Render(const WorldState& state);
+  /// Renders only the 8 x 8 tiles meeting `windows` and the whole pixel box of
+  /// every body that reaches them (so a blob seeded in a window is complete);
+  /// frame.valid marks them, other pixels are unspecified. Every valid pixel is
+  /// bit-identical to the same pixel of Render(state): noise and flicker are keyed
+  /// by (seed, tick, pixel), never by what else was drawn.
+  Frame RenderWindows(const WorldState& state, const std::vector<cv::Rect>& windows);
   /// Exact pixel (OpenCV convention: pixel centres at integers) of a world
   /// point, same projection and distortion as the image. Throws
   /// std::invalid_argument for a point at or behind the camera plane.

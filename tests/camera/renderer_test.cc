@@ -196,5 +196,76 @@ TEST(Renderer, InactiveRobotsAreNotDrawn) {
   EXPECT_GT(cv::norm(empty.bgr, r.Render(s).bgr, cv::NORM_INF), 100.0);
 }
 
+TEST(Renderer, ASharedStaticSceneGivesTheBytesOfAPrivateOne) {
+  CameraConfig c;  // default imperfections: noise, flicker, vignetting, blur
+  const auto scene = BuildStaticScene(c);
+  Renderer own(c, 5), shared_a(c, 5, scene), shared_b(c, 6, scene);
+  WorldState s = BallOnly(0.2, -0.1);
+  s.robots[0].active = true;
+  s.robots[0].pose = {-0.3, 0.2, 0.4};
+  s.robots[0].twist = {0.5, 0.1, 2.0};
+  s.ball.vel = {1.0, 0.5};
+  for (std::int64_t tick : {0, 35, 70}) {
+    s.tick = tick;
+    const Frame f = own.Render(s);
+    EXPECT_EQ(cv::norm(f.bgr, shared_a.Render(s).bgr, cv::NORM_INF), 0.0) << tick;
+    EXPECT_GT(cv::norm(f.bgr, shared_b.Render(s).bgr, cv::NORM_INF), 0.0) << tick;  // own seed
+  }
+  EXPECT_EQ(&shared_a.background(), &shared_b.background());  // one picture, not a copy
+}
+
+TEST(Renderer, AStaticSceneOfAnotherConfigIsRefused) {
+  CameraConfig c;
+  const auto scene = BuildStaticScene(c);
+  CameraConfig tilted = c;
+  tilted.model.tilt_deg = 3;
+  EXPECT_THROW(Renderer(tilted, 1, scene), std::invalid_argument);
+  CameraConfig flicker = c;  // drawn per frame: the scene still fits
+  flicker.imperfections.flicker = 0.1;
+  EXPECT_NO_THROW(Renderer(flicker, 1, scene));
+  EXPECT_NE(StaticSceneKey(c), StaticSceneKey(tilted));
+  EXPECT_EQ(StaticSceneKey(c), StaticSceneKey(flicker));
+}
+
+// Every pixel a windowed render fills equals the full render's (default
+// imperfections: noise, flicker, vignetting, blur), and a body reaching a
+// window is filled whole even where it leaves the window.
+TEST(Renderer, WindowedPixelsAreTheFullRendersAndBodiesAreWhole) {
+  CameraConfig c;
+  Renderer r(c, 3);
+  WorldState s = BallOnly(0.1, 0.05);
+  s.robots[0].active = true;
+  s.robots[0].pose = {-0.4, 0.3, 0.7};
+  s.robots[0].twist = {0.6, -0.2, 3.0};
+  s.robots[1].active = true;
+  s.robots[1].pose = {0.45, -0.35, -1.2};
+  s.ball.vel = {1.2, -0.6};
+  s.tick = 700;
+  const Frame full = r.Render(s);
+  const cv::Point2d robot = r.Project({-0.4, 0.3, 0.075});
+  // A window touching only the robot's left edge, and one on the ball.
+  const cv::Point2d ball = r.Project({0.1, 0.05, 0.02});
+  const std::vector<cv::Rect> windows = {
+      cv::Rect(static_cast<int>(robot.x) - 30, static_cast<int>(robot.y) - 2, 20, 4),
+      cv::Rect(static_cast<int>(ball.x) - 10, static_cast<int>(ball.y) - 10, 20, 20)};
+  const Frame part = r.RenderWindows(s, windows);
+  ASSERT_FALSE(part.valid.all());
+  int checked = 0;
+  for (int v = 0; v < full.bgr.rows; ++v) {
+    for (int u = 0; u < full.bgr.cols; ++u) {
+      if (!part.valid.Covers(u, v)) continue;
+      ASSERT_EQ(part.bgr.at<cv::Vec3b>(v, u), full.bgr.at<cv::Vec3b>(v, u)) << u << "," << v;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 400);
+  EXPECT_LT(part.valid.count(), part.valid.cols() * part.valid.rows() / 4);
+  // The robot's whole box, not just the sliver in the window; robot 1 is not reached.
+  EXPECT_TRUE(part.valid.Covers(static_cast<int>(robot.x), static_cast<int>(robot.y)));
+  EXPECT_TRUE(part.valid.Covers(static_cast<int>(robot.x) + 12, static_cast<int>(robot.y) + 12));
+  const cv::Point2d other = r.Project({0.45, -0.35, 0.075});
+  EXPECT_FALSE(part.valid.Covers(static_cast<int>(other.x), static_cast<int>(other.y)));
+}
+
 }  // namespace
 }  // namespace sb::camera

@@ -3,8 +3,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
+#include <string>
+#include <thread>
 
+#include "common/rng.h"
 #include "io/record.h"
+#if SB_WITH_OSMESA
+#include "sim/camera/renderer.h"
+#endif
 #include "report/trajectory.h"
 
 namespace sb::match {
@@ -191,6 +198,113 @@ TEST(MatchLoopTest, VisionModeMeasuresAgainstTruthAndIsDeterministic) {
   EXPECT_LT(a.vision.robot_mm.p95, 6.0);
   EXPECT_LT(a.vision.heading_deg.p95, 4.0);
   EXPECT_EQ(a.vision.robot_mm.n, 43 * 6);
+}
+
+TEST(VisionAssetsCacheTest, AHitReturnsTheSameObjectsAndAnotherSceneOthers) {
+  MatchOptions o;
+  o.mode = Mode::kVision;
+  const MatchConfig c = BuildMatchConfig(o);
+  VisionAssetsCache cache;
+  const auto a = cache.Get(c);
+  EXPECT_EQ(cache.Get(c), a);
+  EXPECT_EQ(cache.size(), 1u);
+  // Flicker is drawn per frame: not part of the static scene, so the same assets.
+  MatchConfig flicker = c;
+  flicker.camera.imperfections.flicker = 0.05;
+  EXPECT_EQ(cache.Get(flicker), a);
+  // Vignetting is baked into the static picture: a new scene.
+  MatchConfig vignette = c;
+  vignette.camera.imperfections.vignetting = 0.1;
+  const auto b = cache.Get(vignette);
+  EXPECT_NE(b, a);
+  EXPECT_NE(b->scene, a->scene);
+  EXPECT_EQ(cache.size(), 2u);
+}
+
+TEST(VisionAssetsCacheTest, SharedAssetsGiveTheRecordsOfPrivateOnesOnAnyThread) {
+  MatchOptions o;
+  o.mode = Mode::kVision;
+  o.duration_s = 1.0;
+  o.two_halves = false;
+  const MatchConfig own = BuildMatchConfig(o);  // builds its assets per match
+  MatchConfig shared = own;
+  shared.assets = std::make_shared<VisionAssetsCache>();
+  auto record = [](const MatchResult& r) { return io::ToJson({{}, r}, false).dump(); };
+  const std::string a = record(RunMatch(own, 11)), b = record(RunMatch(own, 12));
+  std::string sa, sb;
+  std::thread t1([&] { sa = record(RunMatch(shared, 11)); });
+  std::thread t2([&] { sb = record(RunMatch(shared, 12)); });
+  t1.join();
+  t2.join();
+  EXPECT_EQ(sa, a);
+  EXPECT_EQ(sb, b);
+  EXPECT_NE(a, b);
+  EXPECT_EQ(shared.assets->size(), 1u);
+  EXPECT_EQ(record(RunMatch(shared, 11)), a);  // a third match, cache hit
+}
+
+TEST(WindowedRenderTest, VisionResultsAreThoseOfFullFrames) {
+  MatchOptions o;
+  o.mode = Mode::kVision;
+  o.duration_s = 4.0;
+  o.two_halves = false;
+  MatchConfig windowed = BuildMatchConfig(o);
+  MatchConfig full = windowed;
+  full.windowed_render = false;
+  const MatchResult a = RunMatch(windowed, 21), b = RunMatch(full, 21);
+  EXPECT_EQ(io::ToJson({{}, a}, false).dump(), io::ToJson({{}, b}, false).dump());
+  EXPECT_GT(a.timing.windowed_rate, 0.8);  // tracking most of the time
+  EXPECT_LT(a.timing.windowed_rate, 1.0);  // the first frame searches the whole image
+  EXPECT_EQ(b.timing.windowed_rate, 0.0);
+}
+
+// Renders each frame of a match twice, whole and in windows round every body,
+// and compares every filled pixel.
+class WindowedVersusFull : public MatchObserver {
+ public:
+  WindowedVersusFull(const MatchConfig& c, std::uint64_t seed)
+      : renderer_(c.camera, Derive(seed, kCameraSeedStream)) {}
+  void OnFrame(const FrameInfo& f) override {
+    const WorldState& s = *f.truth;
+    const camera::Frame full = renderer_.Render(s);
+    std::vector<cv::Rect> windows;
+    auto around = [&](double x, double y, int half) {
+      const cv::Point2d p = renderer_.Project({x, y, 0.05});
+      windows.emplace_back(static_cast<int>(p.x) - half, static_cast<int>(p.y) - half, 2 * half,
+                           2 * half);
+    };
+    around(s.ball.pos.x, s.ball.pos.y, 40);
+    for (const RobotState& r : s.robots) around(r.pose.x, r.pose.y, 25);
+    const camera::Frame part = renderer_.RenderWindows(s, windows);
+    ASSERT_EQ(full.dropped, part.dropped);
+    if (full.dropped) return;
+    ++frames_;
+    partial_ += part.valid.count() < part.valid.cols() * part.valid.rows() ? 1 : 0;
+    for (int v = 0; v < full.bgr.rows; ++v) {
+      for (int u = 0; u < full.bgr.cols; ++u) {
+        if (!part.valid.Covers(u, v)) continue;
+        ++pixels_;
+        if (part.bgr.at<cv::Vec3b>(v, u) != full.bgr.at<cv::Vec3b>(v, u)) ++differ_;
+      }
+    }
+  }
+  camera::Renderer renderer_;
+  long frames_ = 0, partial_ = 0, pixels_ = 0, differ_ = 0;
+};
+
+TEST(WindowedRenderTest, EveryFilledPixelOfAMatchIsTheFullRendersPixel) {
+  MatchOptions o;
+  o.mode = Mode::kTruth;  // the loop only supplies world states; both renders are here
+  o.duration_s = 3.0;
+  o.two_halves = false;
+  MatchConfig c = BuildMatchConfig(o);
+  c.camera.imperfections.drop_rate = 0.05;
+  WindowedVersusFull check(c, 4);
+  RunMatch(c, 4, &check);
+  EXPECT_GT(check.frames_, 70);
+  EXPECT_EQ(check.partial_, check.frames_);
+  EXPECT_GT(check.pixels_, 10000 * check.frames_);
+  EXPECT_EQ(check.differ_, 0);
 }
 #endif
 
