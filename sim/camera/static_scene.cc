@@ -166,13 +166,14 @@ void DrawScene(const CameraConfig& cfg) {
   }
 }
 
-/// RAII for one OSMesa context (restores "no current context" on exit).
+/// RAII for one OSMesa context drawing into `rgba` (w x h x 4 bytes, rows
+/// bottom-up); restores "no current context" on exit.
 class MesaContext {
  public:
-  MesaContext(int w, int h) : buffer_(static_cast<size_t>(w) * h * 4) {
+  MesaContext(unsigned char* rgba, int w, int h) {
     ctx_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
     if (!ctx_) throw std::runtime_error("camera: OSMesaCreateContextExt failed");
-    if (!OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, w, h)) {
+    if (!OSMesaMakeCurrent(ctx_, rgba, GL_UNSIGNED_BYTE, w, h)) {
       OSMesaDestroyContext(ctx_);
       throw std::runtime_error("camera: OSMesaMakeCurrent failed for " + std::to_string(w) + "x" +
                                std::to_string(h));
@@ -187,7 +188,6 @@ class MesaContext {
 
  private:
   OSMesaContext ctx_ = nullptr;
-  std::vector<unsigned char> buffer_;
 };
 
 }  // namespace
@@ -202,7 +202,8 @@ cv::Mat RenderStaticScene(const CameraConfig& config, const CameraGeometry& geom
     // process-wide state, which is why it is a static here and nowhere else.
     static std::mutex gl_mutex;
     std::lock_guard<std::mutex> lock(gl_mutex);
-    MesaContext mesa(wb, hb);
+    // GL draws straight into rgba (no second frame-sized buffer to read back from).
+    MesaContext mesa(rgba.data, wb, hb);
     glViewport(0, 0, wb, hb);
     // Projection: pixel u = fb x/z + cxb (OpenCV convention) lands on GL window
     // x = u + 0.5; v is flipped because GL rows go bottom-up.
@@ -243,13 +244,12 @@ cv::Mat RenderStaticScene(const CameraConfig& config, const CameraGeometry& geom
     glShadeModel(GL_FLAT);
     DrawScene(config);
     glFinish();
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, wb, hb, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data);
     if (glGetError() != GL_NO_ERROR) throw std::runtime_error("camera: GL error in static scene");
   }
-  cv::flip(rgba, rgba, 0);  // GL rows are bottom-up
   cv::Mat bgr;
   cv::cvtColor(rgba, bgr, cv::COLOR_RGBA2BGR);
+  rgba.release();
+  cv::flip(bgr, bgr, 0);  // GL rows are bottom-up
   if (ss == 1) return bgr;
   cv::Mat out;
   cv::resize(bgr, out, size, 0, 0, cv::INTER_AREA);
