@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <vector>
 
 #include "common/world_state.h"
 #include "sim/camera/renderer.h"
@@ -67,6 +68,31 @@ BENCHMARK(BM_Render)
     ->Arg(kDefaults)
     ->Arg(kDefaultsDistorted)
     ->Unit(benchmark::kMicrosecond);
+
+// All defaults, windowed as the match loop does while tracking: a ball window
+// and one per robot (sizes of the vision's eq. (3) and robot windows at T = 35 ms).
+void BM_RenderWindows(benchmark::State& st) {
+  Renderer r(ConfigFor(kDefaults), 1);
+  WorldState s = MidGame();
+  std::vector<cv::Rect> windows;
+  auto around = [&](double x, double y, int side) {
+    const cv::Point2d p = r.Project({x, y, 0.04});
+    windows.emplace_back(static_cast<int>(p.x) - side / 2, static_cast<int>(p.y) - side / 2, side,
+                         side);
+  };
+  around(s.ball.pos.x, s.ball.pos.y, 100);
+  for (const RobotState& rs : s.robots) around(rs.pose.x, rs.pose.y, 76);
+  double filled = 0;
+  for (auto _ : st) {
+    s.tick += 35;
+    Frame f = r.RenderWindows(s, windows);
+    filled = static_cast<double>(f.valid.count()) / (f.valid.cols() * f.valid.rows());
+    benchmark::DoNotOptimize(f.bgr.data);
+  }
+  st.counters["filled"] = filled;
+  st.SetItemsProcessed(st.iterations());
+}
+BENCHMARK(BM_RenderWindows)->Unit(benchmark::kMicrosecond);
 
 // Bare frame of an empty pitch: the fixed cost (copy of the cached background).
 void BM_RenderEmpty(benchmark::State& st) {
