@@ -1,6 +1,7 @@
 #include "bench/drill.h"
 
 #include <cmath>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 
@@ -47,11 +48,14 @@ std::vector<DrillResult> RunDrill(const DrillOptions& d) {
   std::vector<DrillResult> out;
   const int nc = static_cast<int>(d.entries.size());
   ProgressLine progress(d.trials * nc, "drill trials");
+  // Vision-mode trials share one static scene, calibration and colour table.
+  const auto assets = std::make_shared<match::VisionAssetsCache>();
   auto run = [&](int item) {
     const int c = item / d.trials, k = item % d.trials;
+    match::MatchConfig cfg = match::BuildMatchConfig(DrillTrialOptions(d, k, d.entries[c]));
+    cfg.assets = assets;
     match::MatchResult r =
-        match::RunMatch(match::BuildMatchConfig(DrillTrialOptions(d, k, d.entries[c])),
-                        Derive(d.seed, 0x747269616cull + static_cast<std::uint64_t>(k)));
+        match::RunMatch(cfg, Derive(d.seed, 0x747269616cull + static_cast<std::uint64_t>(k)));
     progress.Tick();
     return r;
   };
