@@ -36,10 +36,12 @@ match::MatchConfig LoneRobot(double duration_s) {
   return match::BuildMatchConfig(o);
 }
 
+// Lockstep runs as fast as the client answers; without it the server is paced (10x
+// real time), since unpaced and unsynchronised it would outrun any client.
 ServeOptions Options(int offset, bool sync) {
   ServeOptions so;
   so.external = {true, false};
-  so.speed = 0.0;
+  so.speed = sync ? 0.0 : 10.0;
   so.sync = sync;
   so.sync_timeout_ms = 2000;
   so.stoppage_ms = 0;
@@ -131,7 +133,7 @@ void ExpectReached(bool sync, int offset) {
 
 TEST(ServeTest, WheelCommandsDriveARobotToAPoseInLockstep) { ExpectReached(true, 101); }
 
-TEST(ServeTest, WheelCommandsDriveARobotToAPoseUnpaced) { ExpectReached(false, 111); }
+TEST(ServeTest, WheelCommandsDriveARobotToAPosePacedWithoutLockstep) { ExpectReached(false, 111); }
 
 TEST(ServeTest, WithoutCommandsTheExternalRobotStaysPut) {
   // The control for the two tests above: the robot moves only because of them.
