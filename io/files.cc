@@ -10,8 +10,78 @@
 
 namespace sb::io {
 
+std::string ReadInputFile(const std::string& path, std::size_t max_bytes) {
+  std::error_code ec;
+  const auto st = std::filesystem::status(path, ec);
+  if (!std::filesystem::exists(st)) throw ConfigError(path + ": no such file");
+  if (std::filesystem::is_directory(st)) throw ConfigError(path + ": is a directory, not a file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(path + ": cannot open file");
+  // Read in pieces rather than trusting the size: a FIFO or /dev/stdin has none.
+  std::string out;
+  char buf[65536];
+  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+    out.append(buf, static_cast<std::size_t>(in.gcount()));
+    if (out.size() > max_bytes) {
+      throw ConfigError(path + ": larger than " + std::to_string(max_bytes) +
+                        " bytes, the limit for this input");
+    }
+  }
+  if (in.bad()) throw ConfigError(path + ": read error");
+  return out;
+}
+
+std::string WriteTarget(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_symlink(path, ec)) return path;
+  const std::filesystem::path t = std::filesystem::weakly_canonical(path, ec);
+  return ec ? path : t.string();
+}
+
+void CheckOutputPath(const std::string& option, const std::string& path,
+                     const std::vector<std::string>& inputs, bool image) {
+  if (path.empty()) return;
+  const std::string what = option + " " + path + ": ";
+  const std::filesystem::path target(WriteTarget(path));
+  std::error_code ec;
+  const auto st = std::filesystem::status(target, ec);
+  if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) {
+    throw ConfigError(what + "exists and is not a regular file (refusing to replace it)");
+  }
+  const std::filesystem::path dir =
+      target.parent_path().empty() ? std::filesystem::path(".") : target.parent_path();
+  if (!std::filesystem::is_directory(dir, ec)) {
+    throw ConfigError(what + "folder '" + dir.string() + "' does not exist");
+  }
+  if (::access(dir.c_str(), W_OK) != 0) {
+    throw ConfigError(what + "folder '" + dir.string() + "' is not writable");
+  }
+  for (const std::string& in : inputs) {
+    if (!in.empty() && std::filesystem::equivalent(target, in, ec)) {
+      throw ConfigError(what + "is also an input (" + in + "); refusing to overwrite it");
+    }
+  }
+  if (image && !cv::haveImageWriter(path)) {
+    throw ConfigError(what + "no image writer for this extension (use .png or .jpg)");
+  }
+}
+
+void CheckDistinctOutputs(const std::vector<std::pair<std::string, std::string>>& outputs) {
+  std::vector<std::pair<std::string, std::filesystem::path>> seen;
+  for (const auto& [option, path] : outputs) {
+    if (path.empty()) continue;
+    std::error_code ec;
+    std::filesystem::path p = std::filesystem::weakly_canonical(WriteTarget(path), ec);
+    if (ec) p = std::filesystem::absolute(path, ec);
+    for (const auto& [prev_option, prev] : seen) {
+      if (prev == p) throw ConfigError(option + " " + path + ": same file as " + prev_option);
+    }
+    seen.emplace_back(option, p);
+  }
+}
+
 std::string TempPathFor(const std::string& path) {
-  const std::filesystem::path p(path);
+  const std::filesystem::path p(WriteTarget(path));
   const std::string name =
       "." + p.stem().string() + ".tmp" + std::to_string(::getpid()) + p.extension().string();
   return (p.parent_path() / name).string();
@@ -19,14 +89,29 @@ std::string TempPathFor(const std::string& path) {
 
 void CommitTemp(const std::string& tmp, const std::string& path) {
   std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
+  std::filesystem::rename(tmp, WriteTarget(path), ec);
   if (ec) {
     std::filesystem::remove(tmp, ec);
     throw ConfigError(path + ": cannot write (rename failed)");
   }
 }
 
+namespace {
+
+// The temp-and-rename path is for regular files only: a device, a FIFO or
+// /dev/stdout would be replaced by a regular file.
+void RefuseNonRegular(const std::string& path) {
+  std::error_code ec;
+  const auto st = std::filesystem::status(path, ec);
+  if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) {
+    throw ConfigError(path + ": exists and is not a regular file (refusing to replace it)");
+  }
+}
+
+}  // namespace
+
 void WriteFileAtomic(const std::string& path, const std::string& contents) {
+  RefuseNonRegular(path);
   const std::string tmp = TempPathFor(path);
   {
     std::ofstream out(tmp, std::ios::binary);
@@ -43,6 +128,7 @@ void WriteFileAtomic(const std::string& path, const std::string& contents) {
 }
 
 void WriteImage(const std::string& path, const cv::Mat& img) {
+  RefuseNonRegular(path);
   const std::string tmp = TempPathFor(path);
   bool ok = false;
   try {

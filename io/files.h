@@ -2,8 +2,11 @@
 // Output files that are never half-written: a temporary beside the target,
 // renamed into place once complete. Also the error type of every reader.
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <opencv2/core.hpp>
 
@@ -14,6 +17,25 @@ class ConfigError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+/// Reads a whole input file of at most `max_bytes`; throws ConfigError "path: why" when it
+/// is missing, a directory, unreadable or larger (the refusal names the limit).
+std::string ReadInputFile(const std::string& path, std::size_t max_bytes);
+
+/// Checks before a run starts that output `path`, given by `option`, can be written:
+/// its folder exists and is writable, an existing target is a regular file (a symlink
+/// is judged by what it points at), it is none of `inputs` (same file), and for an
+/// image the extension has a writer. Throws ConfigError "option path: why".
+void CheckOutputPath(const std::string& option, const std::string& path,
+                     const std::vector<std::string>& inputs = {}, bool image = false);
+
+/// Refuses two outputs of one run that are the same file: {option, path} pairs, empty
+/// paths skipped. Throws ConfigError "option path: same file as option2".
+void CheckDistinctOutputs(const std::vector<std::pair<std::string, std::string>>& outputs);
+
+/// The file a write to `path` lands in: a symlink's target, else `path` itself. A
+/// symlink is written through, never replaced by a regular file.
+std::string WriteTarget(const std::string& path);
 
 /// A temporary path beside `path` with the same extension (so writers that
 /// pick the format from the extension still work), e.g. "dir/.frame.tmp1234.png".

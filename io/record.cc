@@ -205,6 +205,17 @@ Record RecordFromJson(const json& j) {
     rec.run = j.at("run");
     MatchResult& r = rec.result;
     r.index = j.value("index", static_cast<std::int64_t>(-1));
+    // Sizes inside a file are checked before anything is sized by them (merge lists
+    // the missing indices of the run).
+    const std::int64_t matches = rec.run.at("matches").get<std::int64_t>();
+    if (matches < 1 || matches > kMaxMatches) {
+      throw std::invalid_argument("run.matches " + std::to_string(matches) + " is not in 1.." +
+                                  std::to_string(kMaxMatches));
+    }
+    if (j.contains("index") && (r.index < 0 || r.index >= matches)) {
+      throw std::invalid_argument("index " + std::to_string(r.index) + " is not in 0.." +
+                                  std::to_string(matches - 1) + " (run.matches)");
+    }
     r.seed = j.at("seed").get<std::uint64_t>();
     r.duration_s = rec.run.at("duration_s").get<double>();
     r.mode = Choice<match::Mode>(rec.run, "mode");
@@ -247,11 +258,7 @@ Record RecordFromJson(const json& j) {
 std::string JsonlLine(const Record& r) { return ToJson(r).dump() + "\n"; }
 
 JsonlFile ReadJsonl(const std::string& path, bool allow_partial_tail) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path + ": cannot open file");
-  std::stringstream buf;
-  buf << in.rdbuf();
-  const std::string text = buf.str();
+  const std::string text = ReadInputFile(path, kMaxJsonlBytes);
   JsonlFile out;
   std::size_t pos = 0;
   int n = 0;

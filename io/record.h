@@ -5,6 +5,7 @@
 // cannot be merged or resumed together; every wall-clock figure sits under
 // "timing", so the rest is bit-identical for the same seed.
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -18,6 +19,11 @@
 namespace sb::io {
 
 using json = nlohmann::ordered_json;
+
+/// The most matches one run may have (bench --matches); a record naming more is refused.
+inline constexpr std::int64_t kMaxMatches = 1'000'000;
+/// The largest JSONL file read (records are ~2 kB: room for a whole run's records).
+inline constexpr std::size_t kMaxJsonlBytes = std::size_t{4} << 30;
 
 /// The program's version, as records carry it ("0.2.0").
 const char* ProgramVersion();

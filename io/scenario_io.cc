@@ -2,11 +2,11 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include "common/angle.h"
 #include "common/hash.h"
+#include "sim/sim.h"
 
 namespace sb::io {
 namespace {
@@ -93,6 +93,64 @@ RobotId ReadRobot(StrictMap& r) {
   }
 }
 
+// The fastest ball a scenario may start with: well above any kick the robots
+// (1.2 m/s wheels) can give, far below what would tunnel the 1 ms physics step.
+constexpr double kMaxBallStartSpeedMps = 10.0;
+
+std::string Cm(double m) {
+  std::ostringstream s;
+  s << m * 100.0 << " cm";
+  return s.str();
+}
+
+// Physically impossible start placements are refused here, with the file and
+// line, rather than by the sim later without either.
+void CheckPlacement(StrictMap& m, const match::InitialState& init, const YAML::Node& ball_node,
+                    const std::vector<YAML::Node>& robot_nodes) {
+  const sim::SimConfig sc;
+  const double half = 0.5 * sc.robot.size_m, r_ball = sc.ball.radius_m;
+  if (init.ball) {
+    const BallState& b = *init.ball;
+    if (!sim::InsidePitch(sc.field, b.pos, r_ball)) {
+      m.Fail(ball_node, "ball.pos",
+             "the ball (radius " + Cm(r_ball) + ") is outside the pitch or inside a wall");
+    }
+    if (std::hypot(b.vel.x, b.vel.y) > kMaxBallStartSpeedMps) {
+      m.Fail(ball_node, "ball.vel",
+             "faster than " + std::to_string(static_cast<int>(kMaxBallStartSpeedMps)) + " m/s");
+    }
+  }
+  const double vmax = sc.robot.max_wheel_speed_mps;
+  for (std::size_t i = 0; i < init.robots.size(); ++i) {
+    const RobotSetup& r = init.robots[i];
+    if (!r.active) continue;
+    const std::string name = RobotName(r.id);
+    const Vec2 p{r.pose.x, r.pose.y};
+    if (!sim::InsidePitch(sc.field, p, half)) {
+      m.Fail(robot_nodes[i], "robots",
+             name + " is outside the pitch or inside a wall (its centre must be " + Cm(half) +
+                 " from every wall)");
+    }
+    if (std::hypot(r.twist.vx, r.twist.vy) > vmax ||
+        std::abs(r.twist.omega) > 2.0 * vmax / sc.robot.wheel_track_m) {
+      m.Fail(robot_nodes[i], "robots", name + " moves faster than its wheels allow");
+    }
+    // Two cubes of side s overlap whenever their centres are closer than s.
+    for (std::size_t j = 0; j < i; ++j) {
+      const RobotSetup& q = init.robots[j];
+      if (q.active && std::hypot(q.pose.x - p.x, q.pose.y - p.y) < sc.robot.size_m) {
+        m.Fail(robot_nodes[i], "robots", name + " overlaps " + RobotName(q.id));
+      }
+    }
+    if (init.ball && std::hypot(init.ball->pos.x - p.x, init.ball->pos.y - p.y) < half + r_ball) {
+      m.Fail(robot_nodes[i], "robots", name + " overlaps the ball");
+    }
+    if (r.goto_target && !sim::InsidePitch(sc.field, {r.goto_target->x, r.goto_target->y}, half)) {
+      m.Fail(robot_nodes[i], "robots", name + ": goto target is off the pitch");
+    }
+  }
+}
+
 Pose2 PoseFromDegrees(const std::vector<double>& v) {
   return {v[0], v[1], v.size() > 2 ? WrapAngle(DegToRad(v[2])) : 0.0};
 }
@@ -158,6 +216,14 @@ Scenario ParseNode(const YAML::Node& root, const std::string& file, bool allow_e
   // configs start from the command's defaults.
   if (allow_expect) s.options.mode = Mode::kTruth;
   m.Get("name", &s.name);
+  // The name becomes an output file name (scenario --plot DIR/<name>...): no path in it.
+  if (m.Has("name") && (s.name.empty() || s.name.size() > 100 || s.name[0] == '.' ||
+                        s.name.find_first_not_of(
+                            "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_.-") !=
+                            std::string::npos)) {
+    m.Fail(m.Raw("name"), "name",
+           "'" + s.name + "' is not a plain name (letters, digits, _ . -; at most 100)");
+  }
   m.Get("description", &s.description);
   m.Get("seed", &s.seed);
   m.GetChoice("test_team", &s.test_team);
@@ -274,7 +340,10 @@ void ReadMatchOptions(StrictMap& m, MatchOptions* o) {
   }
   init.explicit_robots = start == "placed";
   m.GetChoice("kicking_team", &init.kicking_team);
+  YAML::Node ball_node;
+  std::vector<YAML::Node> robot_nodes;
   if (m.Has("ball")) {
+    ball_node = m.Raw("ball");
     StrictMap b = m.Child("ball");
     BallState ball;
     if (!b.Has("pos")) b.Fail(m.Raw("ball"), "pos", "is missing");
@@ -314,8 +383,10 @@ void ReadMatchOptions(StrictMap& m, MatchOptions* o) {
       }
       r.Finish();
       init.robots.push_back(rs);
+      robot_nodes.push_back(node);
     }
   }
+  CheckPlacement(m, init, ball_node, robot_nodes);
 }
 
 Scenario LoadScenario(const std::string& path) {
@@ -328,17 +399,14 @@ Scenario ParseScenario(const std::string& text, const std::string& name) {
 
 MatchConfigFile LoadMatchConfigFile(const std::string& path, const MatchOptions& base) {
   // Read once: the same bytes are parsed and hashed.
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path + ": cannot open file");
-  std::stringstream bytes;
-  bytes << in.rdbuf();
-  const YAML::Node root = LoadYamlString(bytes.str(), path);
+  const std::string bytes = ReadInputFile(path, kMaxYamlBytes);
+  const YAML::Node root = LoadYamlString(bytes, path);
   const Scenario s = ParseNode(root, path, /*allow_expect=*/false, base);
   MatchConfigFile out;
   out.options = s.options;
   if (root.IsMap() && root["seed"]) out.seed = s.seed;
   Fnv1a h;
-  h.Add(bytes.str());
+  h.Add(bytes);
   out.content_hash = h.value();
   return out;
 }

@@ -4,6 +4,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstddef>
+#include <cstdint>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -13,10 +15,16 @@
 
 namespace sb::io {
 
-/// Parses a YAML file; throws ConfigError naming the file (and line on syntax errors).
+/// The largest YAML file any loader reads (16 MiB; the shipped ones are a few kB).
+inline constexpr std::size_t kMaxYamlBytes = std::size_t{16} << 20;
+/// The most nodes a YAML document may have, counting each alias use again.
+inline constexpr std::int64_t kMaxYamlNodes = 1'000'000;
+
+/// Parses a YAML file holding one non-empty document without duplicate keys; throws
+/// ConfigError naming the file (and line on syntax errors).
 YAML::Node LoadYamlFile(const std::string& path);
 
-/// Parses YAML text; `name` stands for the file in messages.
+/// Parses YAML text like LoadYamlFile; `name` stands for the file in messages.
 YAML::Node LoadYamlString(const std::string& text, const std::string& name);
 
 /// A YAML mapping read key by key; Finish() rejects keys nobody asked for.

@@ -81,14 +81,15 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
   auto* o_away = AddChoiceOption(c, "--away", &a->cli.blue_controller, "away controller");
   auto* o_matches =
       c->add_option("--matches", a->matches, "matches in the whole benchmark (default 10)")
-          ->check(CLI::Range(1, 1000000));
-  c->add_option("--jobs", a->jobs, "worker threads (default 1)")->check(CLI::Range(1, 256));
+          ->check(Within(1, 1000000));
+  c->add_option("--jobs", a->jobs, "worker threads (default 1)")->check(Within(1, 256));
   auto* o_dur = c->add_option("--duration", a->cli.duration_s, "seconds per match (default 300)")
-                    ->check(CLI::Range(0.001, 86400.0));
+                    ->check(Within(0.001, 86400.0));
   auto* o_mode = AddChoiceOption(c, "--mode", &a->cli.mode, "observation source");
   auto* o_lat = c->add_option("--latency-ms", a->cli.latency_ms, "actuation latency (default 35)")
-                    ->check(CLI::Range(0, 2000));
-  auto* o_seed = c->add_option("--seed", a->seed, "base seed (default 1, or the config's seed:)");
+                    ->check(Within(0, 2000));
+  auto* o_seed = c->add_option("--seed", a->seed, "base seed (default 1, or the config's seed:)")
+                     ->check(SeedCheck());
   auto* o_out =
       c->add_option("--out", a->out, "JSONL file, one line per match, appended as each ends");
   auto* o_resume =
@@ -98,10 +99,10 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
   c->add_flag("--json", a->json, "print the summary as JSON");
   auto* o_drill = AddChoiceOption(c, "--drill", &a->drill, "a drill instead of matches");
   auto* o_trials = c->add_option("--trials", a->trials, "drill trials per controller (default 50)")
-                       ->check(CLI::Range(1, 1000000));
+                       ->check(Within(1, 1000000));
   auto* o_limit =
       c->add_option("--time-limit", a->time_limit_s, "drill: seconds to score (default 8)")
-          ->check(CLI::Range(0.1, 600.0));
+          ->check(Within(0.1, 600.0));
   auto* o_plant = AddChoiceOption(c, "--plant", &a->plant, "posture drill: where the robot moves");
   auto ctl = std::make_shared<ControllerArgs>();
   AddControllerOptions(c, ctl.get());
@@ -145,6 +146,11 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
       if (!a->shard.empty()) std::tie(b.shard_index, b.shard_count) = bench::ParseShard(a->shard);
       ApplyControllerOptions(*ctl, o_home->count() > 0, o_away->count() > 0, &b.match);
       match::Validate(b.match);
+      std::vector<std::string> inputs = ControllerInputs(*ctl);
+      inputs.push_back(a->config);
+      io::CheckOutputPath("--out", a->out, inputs);
+      io::CheckOutputPath("--plot", a->plot, inputs, /*image=*/true);
+      io::CheckDistinctOutputs({{"--out", a->out}, {"--plot", a->plot}});
 
       // Drills compare the home and the away controller (with their gains and rules).
       std::vector<bench::DrillEntry> entries = {

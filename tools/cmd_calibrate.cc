@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "io/files.h"
 #include "io/vision_io.h"
 #include "tools/commands.h"
 #include "vision/calibration.h"
@@ -48,6 +49,7 @@ void AddCalibrateCommand(CLI::App& app, Handler* run) {
   cmd->add_option("--out", o->out, "calibration YAML to write")->required();
   cmd->callback([o, run] {
     *run = [o] {
+      io::CheckOutputPath("--out", o->out, {o->points});
       const io::PointFile pf = io::LoadPointFile(o->points);
       cv::Size size(640, 480);
       if (pf.image_size) size = *pf.image_size;
@@ -58,7 +60,9 @@ void AddCalibrateCommand(CLI::App& app, Handler* run) {
         c = vision::Calibration::Fit(pf.points, model, size);
       } catch (const cv::Exception& e) {
         // OpenCV refusing the points is bad input (exit 2), not an internal error.
-        throw std::invalid_argument(o->points + ": calibration failed: " + e.err);
+        throw io::ConfigError(o->points + ": calibration failed: " + e.err);
+      } catch (const std::invalid_argument& e) {
+        throw io::ConfigError(o->points + ": " + e.what());
       }
       io::SaveCalibration(o->out, c);
       std::printf("model %s, %d of %zu points fitted, image %dx%d, residual RMS %.3f mm -> %s\n",

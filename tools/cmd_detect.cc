@@ -2,16 +2,21 @@
 // (so the dynamic windows carry from frame to frame) and prints detections.
 #include <opencv2/imgcodecs.hpp>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "common/angle.h"
+#include "io/files.h"
 #include "io/vision_io.h"
 #include "io/yaml_util.h"
 #include "tools/commands.h"
@@ -19,6 +24,9 @@
 
 namespace sb::tools {
 namespace {
+
+// The largest image file detect reads (a 640x480 PNG is under 1 MB).
+constexpr std::size_t kMaxImageBytes = std::size_t{64} << 20;
 
 nlohmann::json ToJson(const std::string& image, const vision::Detections& d) {
   nlohmann::json j;
@@ -56,6 +64,60 @@ void PrintText(const std::string& image, const vision::Detections& d) {
   std::printf(" | %.3f ms\n", d.elapsed_ms);
 }
 
+// Sends stderr to /dev/null while alive (detect is single-threaded).
+class QuietStderr {
+ public:
+  QuietStderr() : saved_(::dup(2)) {
+    const int null = ::open("/dev/null", O_WRONLY);
+    if (null >= 0) {
+      ::dup2(null, 2);
+      ::close(null);
+    }
+  }
+  ~QuietStderr() {
+    if (saved_ >= 0) {
+      ::dup2(saved_, 2);
+      ::close(saved_);
+    }
+  }
+  QuietStderr(const QuietStderr&) = delete;
+  QuietStderr& operator=(const QuietStderr&) = delete;
+
+ private:
+  int saved_;
+};
+
+// Reads one camera image and checks it before vision sees it: a bounded file, an
+// 8-bit colour image (no alpha, not grayscale, not 16-bit) of the calibration's size.
+cv::Mat DecodeImage(const std::string& path, cv::Size expected) {
+  const std::string bytes = io::ReadInputFile(path, kMaxImageBytes);
+  if (bytes.empty()) throw io::ConfigError(path + ": not a readable PNG/JPEG image (empty file)");
+  const cv::Mat raw(1, static_cast<int>(bytes.size()), CV_8U, const_cast<char*>(bytes.data()));
+  cv::Mat img;
+  try {
+    // libpng and libjpeg print their own complaints on stderr; ours is the one line.
+    QuietStderr quiet;
+    img = cv::imdecode(raw, cv::IMREAD_UNCHANGED);
+  } catch (const cv::Exception& e) {
+    throw io::ConfigError(path + ": cannot decode image: " + e.err);
+  }
+  if (img.empty()) throw io::ConfigError(path + ": not a readable PNG/JPEG image");
+  const auto describe = [&] { return std::to_string(img.cols) + "x" + std::to_string(img.rows); };
+  if (img.depth() != CV_8U) {
+    throw io::ConfigError(path + ": " + describe() + " image is not 8 bits per channel");
+  }
+  if (img.channels() == 1) throw io::ConfigError(path + ": grayscale image; expected colour");
+  if (img.channels() == 4) {
+    throw io::ConfigError(path + ": image has an alpha channel; expected plain RGB");
+  }
+  if (img.channels() != 3) throw io::ConfigError(path + ": image is not 3-channel colour");
+  if (img.size() != expected) {
+    throw io::ConfigError(path + ": image is " + describe() + ", calibration is " +
+                          std::to_string(expected.width) + "x" + std::to_string(expected.height));
+  }
+  return img;
+}
+
 }  // namespace
 
 void AddDetectCommand(CLI::App& app, Handler* run) {
@@ -76,9 +138,9 @@ void AddDetectCommand(CLI::App& app, Handler* run) {
   cmd->add_option("--overlay", o->overlay,
                   "directory to write each frame with windows, detections and ids drawn on it");
   cmd->add_option("--period", o->period_s, "seconds between images (T of eq. (3))")
-      ->check(CLI::PositiveNumber);
+      ->check(Within(1e-4, 10.0));
   cmd->add_option("--vmax", o->vmax_mps, "fastest ball speed in m/s (v_max of eq. (3))")
-      ->check(CLI::PositiveNumber);
+      ->check(Within(0.01, 100.0));
   cmd->add_option("images", o->images, "PNG/JPEG images")->required();
   cmd->callback([o, run] {
     *run = [o] {
@@ -87,25 +149,49 @@ void AddDetectCommand(CLI::App& app, Handler* run) {
       if (!o->colors.empty()) config.colors = io::LoadColorClasses(o->colors);
       config.period_s = o->period_s;
       config.ball_vmax_mps = o->vmax_mps;
-      vision::VisionPipeline pipeline(config, calib);
-      if (!o->overlay.empty()) std::filesystem::create_directories(o->overlay);
+      std::optional<vision::VisionPipeline> built;
+      try {
+        built.emplace(config, calib);
+      } catch (const std::invalid_argument& e) {
+        throw io::ConfigError(o->calib + ": " + e.what());
+      }
+      vision::VisionPipeline& pipeline = *built;
+      // Overlays: checked before any frame is processed. One per image, never onto an
+      // input image, never two images onto one overlay.
+      std::vector<std::string> overlay_of(o->images.size());
+      if (!o->overlay.empty()) {
+        std::error_code ec;
+        const bool exists = std::filesystem::is_directory(o->overlay, ec);
+        if (!exists) io::CheckOutputPath("--overlay", o->overlay);  // its parent must be writable
+        std::vector<std::pair<std::string, std::string>> outputs;
+        for (std::size_t k = 0; k < o->images.size(); ++k) {
+          overlay_of[k] = (std::filesystem::path(o->overlay) /
+                           (std::filesystem::path(o->images[k]).stem().string() + ".png"))
+                              .string();
+          outputs.emplace_back("overlay of " + o->images[k], overlay_of[k]);
+        }
+        io::CheckDistinctOutputs(outputs);
+        if (!exists) {
+          std::filesystem::create_directory(o->overlay, ec);
+          if (ec) throw io::ConfigError("--overlay " + o->overlay + ": " + ec.message());
+        }
+        for (const std::string& dst : overlay_of) {
+          io::CheckOutputPath("--overlay", dst, o->images, /*image=*/true);
+        }
+      }
       int status = 0;
       nlohmann::json all = nlohmann::json::array();
       for (std::size_t k = 0; k < o->images.size(); ++k) {
         const std::string& path = o->images[k];
         std::string error;
         cv::Mat img;
-        if (!std::filesystem::is_regular_file(path)) {
-          error = "no such image file";
-        } else if (img = cv::imread(path, cv::IMREAD_COLOR); img.empty()) {
-          error = "cannot read image";
-        } else if (img.size() != calib.image_size()) {
-          error = "image is " + std::to_string(img.cols) + "x" + std::to_string(img.rows) +
-                  ", calibration is " + std::to_string(calib.image_size().width) + "x" +
-                  std::to_string(calib.image_size().height);
+        try {
+          img = DecodeImage(path, calib.image_size());
+        } catch (const io::ConfigError& e) {
+          error = e.what();
         }
         if (!error.empty()) {
-          std::cerr << "soccerbench: " << path << ": " << error << "\n";
+          std::cerr << "soccerbench: " << error << "\n";
           status = 2;
           pipeline.Reset();  // the sequence is broken: search the next frame whole
           if (o->json) {
@@ -125,9 +211,7 @@ void AddDetectCommand(CLI::App& app, Handler* run) {
         if (!o->overlay.empty()) {
           cv::Mat out = img.clone();
           pipeline.DrawOverlay(out, d);
-          const std::string dst = (std::filesystem::path(o->overlay) /
-                                   (std::filesystem::path(path).stem().string() + ".png"))
-                                      .string();
+          const std::string& dst = overlay_of[k];
           const std::string tmp = io::TempPathFor(dst);
           if (!cv::imwrite(tmp, out)) {
             std::filesystem::remove(tmp);

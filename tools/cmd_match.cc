@@ -52,12 +52,12 @@ void AddMatchCommand(CLI::App& app, Handler* run) {
   auto cli = std::make_shared<match::MatchOptions>();
   auto* o_home = AddChoiceOption(c, "--home", &cli->yellow_controller, "home (yellow) controller");
   auto* o_away = AddChoiceOption(c, "--away", &cli->blue_controller, "away (blue) controller");
-  auto* o_seed = c->add_option("--seed", a->seed, "match seed (default 1)");
+  auto* o_seed = c->add_option("--seed", a->seed, "match seed (default 1)")->check(SeedCheck());
   auto* o_dur = c->add_option("--duration", cli->duration_s, "simulated seconds (default 300)")
-                    ->check(CLI::Range(0.001, 86400.0));
+                    ->check(Within(0.001, 86400.0));
   auto* o_mode = AddChoiceOption(c, "--mode", &cli->mode, "observation source");
   auto* o_lat = c->add_option("--latency-ms", cli->latency_ms, "actuation latency (default 35)")
-                    ->check(CLI::Range(0, 2000));
+                    ->check(Within(0, 2000));
   auto* o_pred = AddChoiceOption(c, "--predictor", &cli->predictor, "ball filter");
   auto* o_cal = AddChoiceOption(c, "--calibration", &cli->calib_model, "image -> world model");
   c->add_flag("--json", a->json, "print one JSON object");
@@ -94,6 +94,12 @@ void AddMatchCommand(CLI::App& app, Handler* run) {
       match::MatchConfig cfg = match::BuildMatchConfig(opt);
       cfg.collect_rule_stats = a->rule_stats;
 
+      std::vector<std::string> inputs = ControllerInputs(*ctl);
+      inputs.push_back(a->config);
+      io::CheckOutputPath("--log", a->log, inputs);
+      io::CheckOutputPath("--plot", a->plot, inputs, /*image=*/true);
+      io::CheckOutputPath("--record", a->record, inputs);
+      io::CheckDistinctOutputs({{"--log", a->log}, {"--plot", a->plot}, {"--record", a->record}});
       const auto [t0, t1] = ParseRange(a->plot_range, "--plot-range");
       const auto [r0, r1] = ParseRange(a->record_range, "--record-range");
       match::ObserverList observers;

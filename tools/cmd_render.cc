@@ -13,6 +13,7 @@
 #include <string>
 
 #include "common/rng.h"
+#include "io/files.h"
 #include "io/scenario_io.h"
 #include "io/yaml_util.h"
 #include "match/match.h"
@@ -104,6 +105,12 @@ int RunRender(const RenderOptions& o) {
   if (o.out.empty() && o.points.empty()) {
     throw std::invalid_argument("render: give --out FRAME.png and/or --points POINTS.yaml");
   }
+  // Every output is checked before the (possibly long) run to the frame.
+  const std::vector<std::string> inputs = {o.scenario, o.camera};
+  io::CheckOutputPath("--out", o.out, inputs, /*image=*/true);
+  io::CheckOutputPath("--truth", o.truth, inputs);
+  io::CheckOutputPath("--points", o.points, inputs);
+  io::CheckDistinctOutputs({{"--out", o.out}, {"--truth", o.truth}, {"--points", o.points}});
   std::uint64_t seed = o.seed.value_or(1);
   match::MatchOptions options;
   if (!o.scenario.empty()) {
@@ -163,11 +170,13 @@ void AddRenderCommand(CLI::App& app, Handler* run) {
   CLI::App* cmd = app.add_subcommand(
       "render", "Render one overhead camera frame (PNG) of a kickoff, a scenario or S s of play");
   cmd->add_option("--seed", opts->seed,
-                  "Random seed: camera noise and the match (default 1, or the scenario's)");
+                  "Random seed: camera noise and the match (default 1, or the scenario's)")
+      ->check(SeedCheck());
   cmd->add_option("--out", opts->out, "Output image (PNG)");
   cmd->add_option("--scenario", opts->scenario, "Start from this scenario file's placement");
   cmd->add_option("--time", opts->time_s,
-                  "Seconds of the match loop (truth mode) before the frame (default 0)");
+                  "Seconds of the match loop (truth mode) before the frame (default 0)")
+      ->check(Within(0.0, 86400.0));
   cmd->add_option("--truth", opts->truth, "Write ground truth (poses and pixels) as JSON");
   cmd->add_option("--camera", opts->camera, "Camera config YAML (see docs/notes/camera.md)");
   cmd->add_option("--points", opts->points,

@@ -38,10 +38,34 @@ void AddScenarioCommand(CLI::App& app, Handler* run) {
   c->callback([=] {
     if (o_ctl->count()) args->controller = *kind;
     *run = [=]() -> int {
+      // Every file is loaded (and every bad one reported) before any is run.
+      std::vector<match::Scenario> scenarios;
+      int bad = 0;
+      for (const std::string& file : args->files) {
+        try {
+          scenarios.push_back(io::LoadScenario(file));
+        } catch (const io::ConfigError& e) {
+          std::cerr << "soccerbench: " << e.what() << "\n";
+          ++bad;
+        }
+      }
+      if (bad > 0) return 2;
+      // Two scenarios of one name would write one plot.
+      if (!args->plot_dir.empty()) {
+        for (std::size_t i = 0; i < scenarios.size(); ++i) {
+          for (std::size_t j = 0; j < i; ++j) {
+            if (scenarios[i].name == scenarios[j].name) {
+              throw io::ConfigError(scenarios[i].file + ": name '" + scenarios[i].name +
+                                    "' is also " + scenarios[j].file +
+                                    "'s (--plot would write one file for both)");
+            }
+          }
+        }
+      }
       bool all = true;
       nlohmann::json out = nlohmann::json::array();
-      for (const std::string& file : args->files) {
-        match::Scenario s = io::LoadScenario(file);
+      for (match::Scenario& s : scenarios) {
+        const std::string& file = s.file;
         if (args->controller) match::SetTestController(&s, *args->controller);
         const match::MatchConfig cfg = match::BuildMatchConfig(s.options);
         bench::ScenarioProbe probe(s.expect, cfg.sim.field, cfg.sim.robot);

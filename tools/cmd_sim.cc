@@ -86,8 +86,12 @@ void AddSimCommand(CLI::App& app, Handler* run) {
   auto opts = std::make_shared<SimOptions>();
   CLI::App* cmd = app.add_subcommand(
       "sim", "Physics demo: six ball-chasing robots, referee on; prints events and a summary");
-  cmd->add_option("--seed", opts->seed, "Random seed (robot wander)")->capture_default_str();
-  cmd->add_option("--duration", opts->duration_s, "Simulated seconds")->capture_default_str();
+  cmd->add_option("--seed", opts->seed, "Random seed (robot wander)")
+      ->capture_default_str()
+      ->check(SeedCheck());
+  cmd->add_option("--duration", opts->duration_s, "Simulated seconds")
+      ->capture_default_str()
+      ->check(Within(0.001, 86400.0));
   cmd->add_flag("--json", opts->json, "Print the summary as one JSON object");
   cmd->callback([opts, run] { *run = [opts] { return RunSim(*opts); }; });
 }

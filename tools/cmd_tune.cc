@@ -33,25 +33,26 @@ void AddTuneCommand(CLI::App& app, Handler* run) {
   AddChoiceOption(c, "--objective", &a->t.objective, "what is minimised");
   AddChoiceOption(c, "--plant", &a->t.plant, "posture objective: where the robot moves");
   c->add_option("--budget", a->t.budget, "objective evaluations (default 200), the same for both")
-      ->check(CLI::Range(1, 100000));
+      ->check(Within(1, 100000));
   c->add_option("--jobs", a->t.jobs, "threads for one evaluation's trials (default 1)")
-      ->check(CLI::Range(1, 256));
-  c->add_option("--seed", a->t.seed, "base seed: training and held-out seeds derive from it");
+      ->check(Within(1, 256));
+  c->add_option("--seed", a->t.seed, "base seed: training and held-out seeds derive from it")
+      ->check(SeedCheck());
   c->add_option("--train-trials", a->t.train_trials, "trials (matches) per evaluation (default 40)")
-      ->check(CLI::Range(1, 100000));
+      ->check(Within(1, 100000));
   c->add_option("--test-trials", a->t.test_trials, "held-out trials (matches) (default 200)")
-      ->check(CLI::Range(1, 100000));
+      ->check(Within(1, 100000));
   c->add_option("--out", a->out, "controller file to write (YAML; fuzzy: also <stem>.fll)")
       ->required();
   c->add_flag("--json", a->json, "print the result as JSON");
   c->callback([=] {
     *run = [=]() -> int {
-      // Check the output before a long run: its folder must exist.
+      // Check the outputs before a long run (the fuzzy rule base goes beside --out).
       const std::filesystem::path out(a->out);
-      const std::filesystem::path dir = out.has_parent_path() ? out.parent_path() : ".";
-      if (!std::filesystem::is_directory(dir)) {
-        throw io::ConfigError(a->out + ": folder " + dir.string() + " does not exist");
-      }
+      const std::string fll_out = (out.parent_path() / (out.stem().string() + ".fll")).string();
+      io::CheckOutputPath("--out", a->out, std::vector<std::string>{});
+      io::CheckOutputPath("--out (rule base)", fll_out, std::vector<std::string>{});
+      io::CheckDistinctOutputs({{"--out", a->out}, {"--out (rule base)", fll_out}});
       bench::ProgressLine progress(a->t.budget, "evaluations");  // drawn on a terminal only
       const bench::TuneResult r = bench::RunTune(a->t, [&](int, double y, double best) {
         char note[64];

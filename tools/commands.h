@@ -4,8 +4,11 @@
 
 #include <CLI/CLI.hpp>
 
+#include <charconv>
+#include <cstdint>
 #include <functional>
 #include <optional>
+#include <sstream>
 #include <string>
 
 #include "common/choice.h"
@@ -30,6 +33,39 @@ CLI::Option* AddChoiceOption(CLI::App* app, const std::string& name, E* out,
       },
       ChoiceList<E>()));
   return o;
+}
+
+/// A validator for a number in [lo, hi] (the documented cap of an option). Unlike
+/// CLI::Range it refuses NaN, and its message names the limits.
+template <typename T>
+CLI::Validator Within(T lo, T hi) {
+  std::ostringstream range;
+  range << "[" << lo << ", " << hi << "]";
+  const std::string text = range.str();
+  return CLI::Validator(
+      [lo, hi, text](std::string& s) -> std::string {
+        T v{};
+        if (!CLI::detail::lexical_cast(s, v) || !(v >= lo && v <= hi)) {
+          return "'" + s + "' is not a number in " + text;
+        }
+        return "";
+      },
+      text);
+}
+
+/// A validator for a 64-bit seed: decimal digits only, at most 2^64 - 1. CLI11 would
+/// take "-1" and "18446744073709551616" silently as 2^64 - 1.
+inline CLI::Validator SeedCheck() {
+  return CLI::Validator(
+      [](std::string& s) -> std::string {
+        std::uint64_t v = 0;
+        const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+        if (s.empty() || ec != std::errc() || end != s.data() + s.size()) {
+          return "'" + s + "' is not a seed (an integer 0..18446744073709551615)";
+        }
+        return "";
+      },
+      "0..2^64-1");
 }
 
 /// Adds `soccerbench sim` (physics demo) to the app; sets *run when chosen.

@@ -7,6 +7,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "match/options.h"
 
@@ -18,6 +19,11 @@ struct ControllerArgs {
   CLI::Option* home_config_opt = nullptr;
   CLI::Option* away_config_opt = nullptr;
 };
+
+/// The files these options read (an output must be none of them).
+inline std::vector<std::string> ControllerInputs(const ControllerArgs& a) {
+  return {a.home_config, a.away_config, a.fll};
+}
 
 /// Adds the three options to `app`.
 void AddControllerOptions(CLI::App* app, ControllerArgs* args);

@@ -18,12 +18,26 @@ int main(int argc, char** argv) {
   sb::tools::AddScenarioCommand(app, &run);
   sb::tools::AddBenchCommands(app, &run);
   sb::tools::AddTuneCommand(app, &run);
+  // CLI11 reports an unknown first word as "A subcommand is required": name it.
+  if (argc > 1 && argv[1][0] != '-') {
+    try {
+      app.get_subcommand(argv[1]);
+    } catch (const CLI::OptionNotFound&) {
+      std::cerr << "soccerbench: unknown subcommand '" << argv[1]
+                << "' (soccerbench --help lists them)\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    // --help and --version exit 0; every usage error exits 2 (not CLI11's own codes).
-    const int rc = app.exit(e);
-    return rc == 0 ? 0 : 2;
+    // --help and --version print and exit 0; every usage error is one line and exits 2
+    // (not CLI11's own codes 104-114).
+    if (e.get_exit_code() == 0) return app.exit(e);
+    std::string where = "soccerbench";
+    for (const CLI::App* sub : app.get_subcommands()) where += " " + sub->get_name();
+    std::cerr << where << ": " << e.what() << " (--help lists the options)\n";
+    return 2;
   }
   try {
     return run ? run() : 0;

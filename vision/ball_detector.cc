@@ -22,11 +22,18 @@ double BallDetector::WindowSidePx(const cv::Point2d& px) const {
 }
 
 cv::Rect BallDetector::WindowAt(const cv::Point2d& px) const {
+  const cv::Size size = calib_.image_size();
   const double h = WindowSidePx(px);
-  const cv::Rect r(static_cast<int>(std::floor(px.x - 0.5 * h)),
-                   static_cast<int>(std::floor(px.y - 0.5 * h)), static_cast<int>(std::ceil(h)) + 1,
-                   static_cast<int>(std::ceil(h)) + 1);
-  return r & cv::Rect({0, 0}, calib_.image_size());
+  // A prediction far off the image (or NaN) has no window; the corners are clamped
+  // in floating point before the cast, which would be undefined beyond int's range.
+  const double x0 = std::floor(px.x - 0.5 * h), y0 = std::floor(px.y - 0.5 * h);
+  const double x1 = x0 + std::ceil(h) + 1.0, y1 = y0 + std::ceil(h) + 1.0;
+  if (!(x1 > 0.0 && y1 > 0.0 && x0 < size.width && y0 < size.height)) return {};
+  const auto clamp = [](double v, int hi) {
+    return static_cast<int>(std::clamp(v, 0.0, 1.0 * hi));
+  };
+  const int l = clamp(x0, size.width), t = clamp(y0, size.height);
+  return cv::Rect(l, t, clamp(x1, size.width) - l, clamp(y1, size.height) - t);
 }
 
 bool BallDetector::IsBallLike(const Blob& b) const {
@@ -153,12 +160,20 @@ BallDetection BallDetector::Finish(const BlobFinder& finder, int index) const {
 }
 
 BallDetection BallDetector::Detect(BlobFinder* finder, std::optional<cv::Point2d> centre) const {
-  const int max_area = static_cast<int>(
-      4.0 * config_.ball_max_area * kPi * std::pow(RadiusPx({0, 0}) + 1.0, 2.0) + 400.0);
+  // Region growing stops at four times the largest ball the search area can show:
+  // the scale where the blob may be, not at pixel (0, 0).
+  const auto max_area_in = [&](const cv::Rect& area) {
+    const double r = config_.ball.radius_m * scale_.MaxPxPerM(area);
+    return static_cast<int>(
+        std::min(4.0 * config_.ball_max_area * kPi * (r + 1.0) * (r + 1.0) + 400.0, 1e9));
+  };
   cv::Rect dynamic;
   if (centre && config_.use_windows) {
     // Step 2: the window around the predicted position; step 3: r/4 seeds.
     dynamic = WindowAt(*centre);
+  }
+  if (!dynamic.empty()) {
+    const int max_area = max_area_in(dynamic);
     const std::vector<int> ids =
         finder->Find(dynamic, config_.seed_step_fraction * RadiusPx(*centre),
                      ClassBit(ColorClass::kBall), max_area);
@@ -171,10 +186,15 @@ BallDetection BallDetector::Detect(BlobFinder* finder, std::optional<cv::Point2d
   }
   // Lost, first frame, or kicked out of the window: the whole image.
   const cv::Rect full({0, 0}, calib_.image_size());
+  const int max_area = max_area_in(full);
   const double step = config_.seed_step_fraction * config_.ball.radius_m * scale_.min_px_per_m();
   const std::vector<int> ids = finder->Find(full, step, ClassBit(ColorClass::kBall), max_area);
   BallDetection d;
-  if (const std::optional<int> best = Select(*finder, ids, centre)) d = Finish(*finder, *best);
+  // A prediction with no window (far off the image) says nothing about which blob is
+  // the ball; its distance would swamp every score.
+  const bool no_window = centre && config_.use_windows && dynamic.empty();
+  const std::optional<cv::Point2d> prior = no_window ? std::nullopt : centre;
+  if (const std::optional<int> best = Select(*finder, ids, prior)) d = Finish(*finder, *best);
   d.window = full;
   d.dynamic_window = dynamic;
   d.fallback = true;

@@ -41,10 +41,16 @@ cv::Rect RobotDetector::WindowAt(const Pose2& last) const {
   const double half = (0.5 * std::sqrt(2.0) * config_.robot.size_m +
                        config_.robot_vmax_mps * config_.period_s + 0.01) *
                       s;
-  const cv::Rect r(
-      static_cast<int>(std::floor(c.x - half)), static_cast<int>(std::floor(c.y - half)),
-      static_cast<int>(std::ceil(2 * half)) + 1, static_cast<int>(std::ceil(2 * half)) + 1);
-  return r & cv::Rect({0, 0}, calib_.image_size());
+  // Clamped in floating point before the cast (a far-off pose would overflow int).
+  const cv::Size size = calib_.image_size();
+  const double x0 = std::floor(c.x - half), y0 = std::floor(c.y - half);
+  const double x1 = x0 + std::ceil(2 * half) + 1.0, y1 = y0 + std::ceil(2 * half) + 1.0;
+  if (!(x1 > 0.0 && y1 > 0.0 && x0 < size.width && y0 < size.height)) return {};
+  const auto clamp = [](double v, int hi) {
+    return static_cast<int>(std::clamp(v, 0.0, 1.0 * hi));
+  };
+  const int l = clamp(x0, size.width), t = clamp(y0, size.height);
+  return cv::Rect(l, t, clamp(x1, size.width) - l, clamp(y1, size.height) - t);
 }
 
 bool RobotDetector::IsPatchLike(const Blob& b) const {
@@ -116,9 +122,11 @@ std::array<RobotDetection, kNumRobots> RobotDetector::Detect(
   for (int i = 0; i < kNumRobots; ++i) out[i].id = RobotAt(i);
   const double patch_step_full =
       config_.patch_seed_fraction * config_.patch_size_m * scale_.min_px_per_m();
-  const int max_area = static_cast<int>(
-      4.0 * config_.patch_max_area * std::pow(config_.patch_size_m * scale_.PxPerM({0, 0}), 2) +
-      400);
+  // Growing stops at four times the largest patch the search area can show.
+  const auto max_area_in = [&](const cv::Rect& area) {
+    const double side = config_.patch_size_m * scale_.MaxPxPerM(area);
+    return static_cast<int>(std::min(4.0 * config_.patch_max_area * side * side + 400.0, 1e9));
+  };
   std::vector<int> ids;
   std::array<cv::Rect, kNumRobots> windows{};
   std::vector<bool> used;  // blobs taken by a robot this frame
@@ -126,6 +134,8 @@ std::array<RobotDetection, kNumRobots> RobotDetector::Detect(
     for (int i = 0; i < kNumRobots; ++i) {
       if (!last[i].found) continue;
       windows[i] = WindowAt(last[i].pose);
+      if (windows[i].empty()) continue;
+      const int max_area = max_area_in(windows[i]);
       const double step = config_.patch_seed_fraction * config_.patch_size_m *
                           scale_.PxPerM(0.5 * (windows[i].tl() + windows[i].br()));
       for (int b : finder->Find(windows[i], step, kPatchMask, max_area)) {
@@ -139,7 +149,8 @@ std::array<RobotDetection, kNumRobots> RobotDetector::Detect(
   if (missing) {
     std::array<bool, kNumRobots> before{};
     for (int i = 0; i < kNumRobots; ++i) before[i] = out[i].found;
-    finder->Find(cv::Rect({0, 0}, calib_.image_size()), patch_step_full, kPatchMask, max_area);
+    const cv::Rect full({0, 0}, calib_.image_size());
+    finder->Find(full, patch_step_full, kPatchMask, max_area_in(full));
     std::vector<int> all;
     for (int b = 0; b < static_cast<int>(finder->blobs().size()); ++b) {
       if (kPatchMask & ClassBit(finder->blobs()[b].color)) all.push_back(b);

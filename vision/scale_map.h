@@ -14,10 +14,15 @@ namespace sb::vision {
 /// Pixels per metre on a coarse grid of cells, for one object height.
 class ScaleMap {
  public:
-  /// Samples the scale at the centre of `cells_x` x `cells_y` cells.
+  /// Samples the scale at the centre of `cells_x` x `cells_y` cells. Throws
+  /// std::invalid_argument when the calibration gives no finite positive scale at a
+  /// cell (a degenerate map, or a camera that cannot see that part of the image).
   ScaleMap(const Calibration& calib, double height_m, int cells_x = 16, int cells_y = 12);
-  /// Pixels per metre near pixel px (nearest cell; clamped to the image).
+  /// Pixels per metre near pixel px (nearest cell; clamped to the image, any px).
   double PxPerM(const cv::Point2d& px) const;
+  /// The largest scale over the cells that `r` touches (the whole image when r is
+  /// empty): the biggest a blob found inside r can look.
+  double MaxPxPerM(const cv::Rect& r) const;
   /// The smallest scale anywhere (for full-frame seed spacing).
   double min_px_per_m() const { return min_; }
 

@@ -6,3 +6,16 @@ sb_add_test(tools_cli_test
 target_compile_definitions(tools_cli_test PRIVATE SB_SOCCERBENCH="$<TARGET_FILE:soccerbench>"
                            SB_WITH_OSMESA=$<BOOL:${SB_WITH_OSMESA}>)
 add_dependencies(tools_cli_test soccerbench)
+
+# Bad input, everywhere: each case of bad_input.py against the real binary (one
+# stderr line naming the file/line/key/option, exit 2, no file left, no hang), and
+# the table in docs/RELIABILITY.md checked against the same case list.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME tools.bad_input
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/bad_input.py run
+                 $<TARGET_FILE:soccerbench> $<$<NOT:$<BOOL:${SB_WITH_OSMESA}>>:--no-osmesa>)
+set_tests_properties(tools.bad_input PROPERTIES LABELS tools TIMEOUT 600)
+add_test(NAME tools.bad_input_doc
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/bad_input.py check-doc
+                 ${PROJECT_SOURCE_DIR}/docs/RELIABILITY.md)
+set_tests_properties(tools.bad_input_doc PROPERTIES LABELS tools)

@@ -3,6 +3,7 @@ target_link_libraries(sb_vision_testing PUBLIC sb::vision)
 
 sb_add_test(vision_test
   SOURCES calibration_test.cc colors_test.cc ball_detector_test.cc robot_detector_test.cc
+          scale_map_test.cc
   LIBS sb::vision sb_vision_testing
   LABELS vision)
 

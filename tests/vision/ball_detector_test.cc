@@ -121,6 +121,28 @@ TEST_F(BallDetectorTest, PredictedPixelCentresTheWindow) {
   EXPECT_LT(cv::norm(mid - pred), 1.5);
 }
 
+TEST_F(BallDetectorTest, PredictionFarOffTheImageSearchesTheWholeFrame) {
+  // A diverging predictor can ask for a window at 1e300 px or NaN: no window (the
+  // cast to int would be undefined), and the full-frame search still finds the ball.
+  const BallDetector det(config_, cam_);
+  const double nan = std::nan("");
+  for (const cv::Point2d far : {cv::Point2d(1e300, -1e300), cv::Point2d(-3e9, 240),
+                                cv::Point2d(nan, 100), cv::Point2d(320, nan)}) {
+    EXPECT_TRUE(det.WindowAt(far).empty()) << far;
+    VisionPipeline vp(config_, cam_);
+    const Vec2 ball{0.1, -0.2};
+    const Detections d = vp.Process(Draw(cam_, {ball, {}, {}}), 0.0, far);
+    ASSERT_TRUE(d.ball.found) << far;
+    EXPECT_TRUE(d.ball.fallback);
+    EXPECT_LT(PxError(d.ball, ball), 0.5);
+  }
+  // A window that overlaps the image only in part is clipped to it.
+  const cv::Rect edge = det.WindowAt({-5.0, 100.0});
+  EXPECT_EQ(edge.x, 0);
+  EXPECT_GT(edge.width, 0);
+  EXPECT_LT(edge.width, det.WindowSidePx({-5.0, 100.0}));
+}
+
 TEST_F(BallDetectorTest, NoPhantomBallFromNoiseFlickerOrPatches) {
   VisionPipeline vp(config_, cam_);
   std::vector<std::pair<RobotId, Pose2>> robots;
