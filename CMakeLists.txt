@@ -14,6 +14,7 @@ option(SB_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(SB_WITH_OSMESA "Build the OSMesa camera renderer" ON)
 option(SB_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(SB_WERROR "Treat warnings as errors (CI builds)" OFF)
+option(SB_FUZZ "Build the libFuzzer programs (clang; with ASan and UBSan)" OFF)
 
 # -ffp-contract=off: no fused multiply-add, so the same seed gives the same
 # result bit for bit whatever the optimiser decides.
@@ -28,6 +29,12 @@ if(SB_WERROR)
 endif()
 if(SB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(SB_FUZZ)
+  # Every library instrumented for coverage; the programs link libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -1,10 +1,12 @@
 #include "io/files.h"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -142,6 +144,67 @@ void WriteImage(const std::string& path, const cv::Mat& img) {
     throw ConfigError(path + ": cannot write image (unknown extension or unwritable folder)");
   }
   CommitTemp(tmp, path);
+}
+
+namespace {
+
+// Sends stderr to /dev/null while alive (image decoding is single-threaded here).
+class QuietStderr {
+ public:
+  QuietStderr() : saved_(::dup(2)) {
+    const int null = ::open("/dev/null", O_WRONLY);
+    if (null >= 0) {
+      ::dup2(null, 2);
+      ::close(null);
+    }
+  }
+  ~QuietStderr() {
+    if (saved_ >= 0) {
+      ::dup2(saved_, 2);
+      ::close(saved_);
+    }
+  }
+  QuietStderr(const QuietStderr&) = delete;
+  QuietStderr& operator=(const QuietStderr&) = delete;
+
+ private:
+  int saved_;
+};
+
+}  // namespace
+
+cv::Mat ReadCameraImage(const std::string& path, cv::Size expected) {
+  return DecodeCameraImage(ReadInputFile(path, kMaxImageBytes), path, expected);
+}
+
+cv::Mat DecodeCameraImage(const std::string& bytes, const std::string& path, cv::Size expected,
+                          bool quiet) {
+  if (bytes.empty()) throw ConfigError(path + ": not a readable PNG/JPEG image (empty file)");
+  const cv::Mat raw(1, static_cast<int>(bytes.size()), CV_8U, const_cast<char*>(bytes.data()));
+  cv::Mat img;
+  try {
+    // libpng and libjpeg print their own complaints on stderr; ours is the one line.
+    std::optional<QuietStderr> silence;
+    if (quiet) silence.emplace();
+    img = cv::imdecode(raw, cv::IMREAD_UNCHANGED);
+  } catch (const cv::Exception& e) {
+    throw ConfigError(path + ": cannot decode image: " + e.err);
+  }
+  if (img.empty()) throw ConfigError(path + ": not a readable PNG/JPEG image");
+  const auto describe = [&] { return std::to_string(img.cols) + "x" + std::to_string(img.rows); };
+  if (img.depth() != CV_8U) {
+    throw ConfigError(path + ": " + describe() + " image is not 8 bits per channel");
+  }
+  if (img.channels() == 1) throw ConfigError(path + ": grayscale image; expected colour");
+  if (img.channels() == 4) {
+    throw ConfigError(path + ": image has an alpha channel; expected plain RGB");
+  }
+  if (img.channels() != 3) throw ConfigError(path + ": image is not 3-channel colour");
+  if (img.size() != expected) {
+    throw ConfigError(path + ": image is " + describe() + ", calibration is " +
+                      std::to_string(expected.width) + "x" + std::to_string(expected.height));
+  }
+  return img;
 }
 
 }  // namespace sb::io

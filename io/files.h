@@ -47,6 +47,20 @@ void CommitTemp(const std::string& tmp, const std::string& path);
 /// Writes `contents` to `path` atomically (temporary file, then rename).
 void WriteFileAtomic(const std::string& path, const std::string& contents);
 
+/// The largest camera image file read (a 640x480 PNG is under 1 MB).
+inline constexpr std::size_t kMaxImageBytes = std::size_t{64} << 20;
+
+/// Reads a camera image for the vision pipeline: at most kMaxImageBytes, 8-bit
+/// 3-channel colour (grayscale, alpha and 16-bit refused by name), of size `expected`.
+/// Throws ConfigError "path: why".
+cv::Mat ReadCameraImage(const std::string& path, cv::Size expected);
+
+/// As ReadCameraImage, from the file's bytes; `path` names it in messages. `quiet`
+/// silences stderr while decoding (libpng prints its own line; ours is the message),
+/// which is not thread-safe: the fuzzer passes false to keep sanitizer reports.
+cv::Mat DecodeCameraImage(const std::string& bytes, const std::string& path, cv::Size expected,
+                          bool quiet = true);
+
 /// Writes an image (PNG/JPEG by extension) atomically; throws ConfigError on failure.
 void WriteImage(const std::string& path, const cv::Mat& img);
 

@@ -258,7 +258,10 @@ Record RecordFromJson(const json& j) {
 std::string JsonlLine(const Record& r) { return ToJson(r).dump() + "\n"; }
 
 JsonlFile ReadJsonl(const std::string& path, bool allow_partial_tail) {
-  const std::string text = ReadInputFile(path, kMaxJsonlBytes);
+  return ParseJsonl(ReadInputFile(path, kMaxJsonlBytes), path, allow_partial_tail);
+}
+
+JsonlFile ParseJsonl(const std::string& text, const std::string& path, bool allow_partial_tail) {
   JsonlFile out;
   std::size_t pos = 0;
   int n = 0;

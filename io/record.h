@@ -61,6 +61,10 @@ struct JsonlFile {
 /// reported in partial_tail instead (what a killed bench leaves).
 JsonlFile ReadJsonl(const std::string& path, bool allow_partial_tail = false);
 
+/// As ReadJsonl, from the file's text; `path` names it in messages.
+JsonlFile ParseJsonl(const std::string& text, const std::string& path,
+                     bool allow_partial_tail = false);
+
 /// The first place two JSON values differ, as "key.sub: a vs b"; nullopt when equal.
 std::optional<std::string> FirstDifference(const json& a, const json& b,
                                            const std::string& prefix = "");

@@ -43,7 +43,11 @@ void EmitList(YAML::Emitter& out, const std::string& key, const std::vector<doub
 }  // namespace
 
 PointFile LoadPointFile(const std::string& path) {
-  StrictMap top(LoadYamlFile(path), path);
+  return ParsePointFile(LoadYamlFile(path), path);
+}
+
+PointFile ParsePointFile(const YAML::Node& root, const std::string& path) {
+  StrictMap top(root, path);
   PointFile out;
   if (top.Has("image_size")) out.image_size = ReadSize(top, "image_size");
   const YAML::Node list = top.Raw("points");
@@ -90,7 +94,11 @@ void SavePointFile(const std::string& path, const PointFile& file) {
 }
 
 vision::Calibration LoadCalibration(const std::string& path) {
-  StrictMap top(LoadYamlFile(path), path);
+  return ParseCalibration(LoadYamlFile(path), path);
+}
+
+vision::Calibration ParseCalibration(const YAML::Node& root, const std::string& path) {
+  StrictMap top(root, path);
   vision::CalibrationParams p;
   if (!top.Has("model")) top.Fail(top.Raw("model"), "model", "is missing");
   top.GetChoice("model", &p.model);
@@ -185,7 +193,11 @@ vision::ColorClasses ParseColorClasses(StrictMap& map) {
 }
 
 vision::ColorClasses LoadColorClasses(const std::string& path) {
-  StrictMap top(LoadYamlFile(path), path);
+  return ParseColorClassesFile(LoadYamlFile(path), path);
+}
+
+vision::ColorClasses ParseColorClassesFile(const YAML::Node& root, const std::string& path) {
+  StrictMap top(root, path);
   vision::ColorClasses c = ParseColorClasses(top);
   top.Finish();
   try {

@@ -24,6 +24,8 @@ struct PointFile {
 
 /// Reads a points file; throws ConfigError.
 PointFile LoadPointFile(const std::string& path);
+/// Reads a parsed points document; `path` names it in messages.
+PointFile ParsePointFile(const YAML::Node& root, const std::string& path);
 
 /// Writes a points file atomically.
 void SavePointFile(const std::string& path, const PointFile& file);
@@ -31,6 +33,8 @@ void SavePointFile(const std::string& path, const PointFile& file);
 /// Reads a calibration written by SaveCalibration; throws ConfigError naming
 /// the file (and the field when the parameters are inconsistent).
 vision::Calibration LoadCalibration(const std::string& path);
+/// Reads a parsed calibration document; `path` names it in messages.
+vision::Calibration ParseCalibration(const YAML::Node& root, const std::string& path);
 
 /// The YAML text of a calibration (model, image size, residual, coefficients).
 std::string CalibrationToYaml(const vision::Calibration& calib);
@@ -41,6 +45,8 @@ void SaveCalibration(const std::string& path, const vision::Calibration& calib);
 /// Reads colour classes (`ball: {h: [lo, hi], s: [lo, hi], v: [lo, hi]}`, ...;
 /// absent classes and channels keep their defaults); throws ConfigError.
 vision::ColorClasses LoadColorClasses(const std::string& path);
+/// Reads a parsed colour-class document; `path` names it in messages.
+vision::ColorClasses ParseColorClassesFile(const YAML::Node& root, const std::string& path);
 
 /// Colour classes from an already parsed mapping (for embedding in other configs).
 vision::ColorClasses ParseColorClasses(StrictMap& map);

@@ -1,7 +1,11 @@
 #include "io/yaml_util.h"
 
+#include <yaml-cpp/eventhandler.h>
 #include <cstdint>
+
 #include <functional>
+#include <optional>
+#include <sstream>
 #include <vector>
 
 namespace sb::io {
@@ -44,6 +48,24 @@ void CheckTree(const YAML::Node& root, const std::string& name) {
   walk(root);
 }
 
+// Parser events dropped, except where the last document started.
+class DocumentStart : public YAML::EventHandler {
+ public:
+  void OnDocumentStart(const YAML::Mark& m) override { mark = m; }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+  YAML::Mark mark;  ///< start of the last document handled
+};
+
 }  // namespace
 
 YAML::Node LoadYamlFile(const std::string& path) {
@@ -51,19 +73,26 @@ YAML::Node LoadYamlFile(const std::string& path) {
 }
 
 YAML::Node LoadYamlString(const std::string& text, const std::string& name) {
-  std::vector<YAML::Node> docs;
+  YAML::Node root;
+  std::optional<YAML::Mark> second;
   try {
-    docs = YAML::LoadAll(text);
+    root = YAML::Load(text);
+    // yaml-cpp 0.7's LoadAll loops for ever on some malformed input (found by
+    // fuzzing): look for a second document with at most two bounded steps instead.
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    DocumentStart start;
+    if (parser.HandleNextDocument(start) && parser.HandleNextDocument(start)) second = start.mark;
   } catch (const YAML::ParserException& e) {
     throw ConfigError(At(name, e.mark) + ": YAML syntax error: " + e.msg);
   }
-  if (docs.empty() || docs[0].IsNull()) throw ConfigError(name + ": empty document");
-  if (docs.size() > 1) {
-    throw ConfigError(At(name, docs[1].Mark()) +
+  if (!root || root.IsNull()) throw ConfigError(name + ": empty document");
+  if (second) {
+    throw ConfigError(At(name, *second) +
                       ": a second YAML document (a file holds one; remove the '---')");
   }
-  CheckTree(docs[0], name);
-  return docs[0];
+  CheckTree(root, name);
+  return root;
 }
 
 StrictMap::StrictMap(YAML::Node node, std::string file, std::string path)

@@ -2,9 +2,6 @@
 // (so the dynamic windows carry from frame to frame) and prints detections.
 #include <opencv2/imgcodecs.hpp>
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -24,9 +21,6 @@
 
 namespace sb::tools {
 namespace {
-
-// The largest image file detect reads (a 640x480 PNG is under 1 MB).
-constexpr std::size_t kMaxImageBytes = std::size_t{64} << 20;
 
 nlohmann::json ToJson(const std::string& image, const vision::Detections& d) {
   nlohmann::json j;
@@ -62,60 +56,6 @@ void PrintText(const std::string& image, const vision::Detections& d) {
                 r.id.id, r.pose.x, r.pose.y, RadToDeg(r.pose.theta));
   }
   std::printf(" | %.3f ms\n", d.elapsed_ms);
-}
-
-// Sends stderr to /dev/null while alive (detect is single-threaded).
-class QuietStderr {
- public:
-  QuietStderr() : saved_(::dup(2)) {
-    const int null = ::open("/dev/null", O_WRONLY);
-    if (null >= 0) {
-      ::dup2(null, 2);
-      ::close(null);
-    }
-  }
-  ~QuietStderr() {
-    if (saved_ >= 0) {
-      ::dup2(saved_, 2);
-      ::close(saved_);
-    }
-  }
-  QuietStderr(const QuietStderr&) = delete;
-  QuietStderr& operator=(const QuietStderr&) = delete;
-
- private:
-  int saved_;
-};
-
-// Reads one camera image and checks it before vision sees it: a bounded file, an
-// 8-bit colour image (no alpha, not grayscale, not 16-bit) of the calibration's size.
-cv::Mat DecodeImage(const std::string& path, cv::Size expected) {
-  const std::string bytes = io::ReadInputFile(path, kMaxImageBytes);
-  if (bytes.empty()) throw io::ConfigError(path + ": not a readable PNG/JPEG image (empty file)");
-  const cv::Mat raw(1, static_cast<int>(bytes.size()), CV_8U, const_cast<char*>(bytes.data()));
-  cv::Mat img;
-  try {
-    // libpng and libjpeg print their own complaints on stderr; ours is the one line.
-    QuietStderr quiet;
-    img = cv::imdecode(raw, cv::IMREAD_UNCHANGED);
-  } catch (const cv::Exception& e) {
-    throw io::ConfigError(path + ": cannot decode image: " + e.err);
-  }
-  if (img.empty()) throw io::ConfigError(path + ": not a readable PNG/JPEG image");
-  const auto describe = [&] { return std::to_string(img.cols) + "x" + std::to_string(img.rows); };
-  if (img.depth() != CV_8U) {
-    throw io::ConfigError(path + ": " + describe() + " image is not 8 bits per channel");
-  }
-  if (img.channels() == 1) throw io::ConfigError(path + ": grayscale image; expected colour");
-  if (img.channels() == 4) {
-    throw io::ConfigError(path + ": image has an alpha channel; expected plain RGB");
-  }
-  if (img.channels() != 3) throw io::ConfigError(path + ": image is not 3-channel colour");
-  if (img.size() != expected) {
-    throw io::ConfigError(path + ": image is " + describe() + ", calibration is " +
-                          std::to_string(expected.width) + "x" + std::to_string(expected.height));
-  }
-  return img;
 }
 
 }  // namespace
@@ -186,7 +126,7 @@ void AddDetectCommand(CLI::App& app, Handler* run) {
         std::string error;
         cv::Mat img;
         try {
-          img = DecodeImage(path, calib.image_size());
+          img = io::ReadCameraImage(path, calib.image_size());
         } catch (const io::ConfigError& e) {
           error = e.what();
         }

@@ -60,7 +60,7 @@ TEST(SummaryTest, ShardedRecordsGiveTheSameSummaryAsOneRun) {
     std::string text;
     for (int i = s; i < 7; i += 3) {
       io::Record r;
-      r.run = {{"duration_s", 60.0}, {"mode", "truth"}};
+      r.run = {{"duration_s", 60.0}, {"mode", "truth"}, {"matches", 7}};  // as bench writes
       r.result = all[i];
       r.result.timing.wall_s = 5.0 + i;  // a different machine
       text += io::JsonlLine(r);

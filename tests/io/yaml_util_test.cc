@@ -35,7 +35,7 @@ TEST(YamlUtilTest, OneNonEmptyDocumentWithoutDuplicateKeys) {
   EXPECT_EQ(ErrorOf(""), "f.yaml: empty document");
   EXPECT_EQ(ErrorOf("# only a comment\n"), "f.yaml: empty document");
   EXPECT_EQ(ErrorOf("~\n"), "f.yaml: empty document");
-  EXPECT_EQ(ErrorOf("a: 1\n---\na: 2\n").rfind("f.yaml:3: a second YAML document", 0), 0u)
+  EXPECT_EQ(ErrorOf("a: 1\n---\na: 2\n").rfind("f.yaml:2: a second YAML document", 0), 0u)
       << ErrorOf("a: 1\n---\na: 2\n");
   EXPECT_EQ(ErrorOf("a: 1\nb: 2\na: 3\n"), "f.yaml:3: a: duplicate key");
   // Nested, and inside a list.

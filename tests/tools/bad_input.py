@@ -120,7 +120,7 @@ CASES = [
          files={"s.yaml": bytes(range(256)) * 4}),
     Case("scenario", "truncated YAML", "scenario {d}/s.yaml", "s.yaml:2: YAML syntax error",
          files={"s.yaml": "duration_s: 2\nrobots: [{robot: yellow1, pose: [0.1, "}),
-    Case("scenario", "a second YAML document", "scenario {d}/s.yaml", "s.yaml:3: a second YAML document",
+    Case("scenario", "a second YAML document", "scenario {d}/s.yaml", "s.yaml:2: a second YAML document",
          files={"s.yaml": SCN + "---\nduration_s: 3\n"}),
     Case("scenario", "duplicate key", "scenario {d}/s.yaml", "s.yaml:2: duration_s: duplicate key",
          files={"s.yaml": SCN + "duration_s: 3\n"}),
@@ -212,8 +212,9 @@ CASES = [
     Case("camera", "image over 64 MiB", "detect --calib {d}/c.yaml {d}/f.png", "f.png: larger than 67108864 bytes",
          files={"c.yaml": CALIB, "f.png": bytes(65 << 20)}),
     # --- outputs ---
-    Case("output", "into a missing folder", "render --out {d}/no/such/f.png",
-         "--out {d}/no/such/f.png: folder '{d}/no/such' does not exist"),
+    Case("output", "into a missing folder", "calibrate --points {d}/p.yaml --model homography --out {d}/no/such/c.yaml",
+         "--out {d}/no/such/c.yaml: folder '{d}/no/such' does not exist",
+         files={"p.yaml": points_yaml(grid_points())}),
     Case("output", "into a read-only folder", "calibrate --points {d}/p.yaml --model homography --out {d}/ro/c.yaml",
          "is not writable", files={"p.yaml": points_yaml(grid_points())}, setup=readonly, nonroot=True),
     Case("output", "to /dev/full", "calibrate --points {d}/p.yaml --model homography --out /dev/full",
@@ -239,7 +240,7 @@ CASES = [
          "--out {d}/no/r.jsonl: folder '{d}/no' does not exist"),
     Case("output", "merge: garbage line", "merge {d}/r.jsonl", "r.jsonl:1:",
          files={"r.jsonl": "{not json\n"}),
-    Case("output", "merge: record claiming 1e18 matches", "merge {d}/r.jsonl", "r.jsonl:1: bad match record",
+    Case("output", "merge: record claiming 1e18 matches", "merge {d}/r.jsonl", "r.jsonl:1: run.matches 1000000000000000000 is not in 1..1000000",
          files={"r.jsonl": '{"run": {"matches": 1000000000000000000}, "index": 5}\n'}),
 ]
 

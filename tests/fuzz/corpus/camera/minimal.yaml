@@ -1,0 +1,1 @@
+model: {fov_y_deg: 45}
