@@ -4,6 +4,7 @@
 add_library(sb_bench
   bench.cc
   drill.cc
+  invariants.cc
   posture.cc
   progress.cc
   scenario_check.cc

@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 
+#include "bench/invariants.h"
 #include "bench/parallel.h"
 #include "bench/progress.h"
 #include "common/rng.h"
@@ -47,7 +48,19 @@ io::Record RunBenchMatch(const BenchOptions& b, std::int64_t index) {
   const MatchOptions o = OptionsForMatch(b.match, index);
   io::Record rec;
   rec.run = RunIdentity(b);
-  rec.result = match::RunMatch(match::BuildMatchConfig(o), MatchSeed(b.seed, index));
+  const match::MatchConfig cfg = match::BuildMatchConfig(o);
+  if (b.check_invariants) {
+    InvariantChecker check(cfg.sim);
+    rec.result = match::RunMatch(cfg, MatchSeed(b.seed, index), &check);
+    if (check.count() > 0) {
+      throw std::runtime_error("match " + std::to_string(index) + " (seed " +
+                               std::to_string(MatchSeed(b.seed, index)) +
+                               "): " + std::to_string(check.count()) +
+                               " invariant violations, first: " + check.violations().front());
+    }
+  } else {
+    rec.result = match::RunMatch(cfg, MatchSeed(b.seed, index));
+  }
   rec.result.index = index;
   rec.result.swapped = index % 2 == 1;
   // As it reads back from a JSONL file (figures rounded to 1e-6), so a summary is

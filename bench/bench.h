@@ -25,6 +25,9 @@ struct BenchOptions {
   int shard_index = 0;     ///< this shard (0-based)
   int shard_count = 1;     ///< number of shards
   std::optional<std::uint64_t> config_hash;  ///< FNV-1a of the --config file, if any
+  /// Check the invariants of bench/invariants.h every frame; a violation throws
+  /// std::runtime_error naming the match (results are unaffected either way).
+  bool check_invariants = false;
 };
 
 /// The seed of match `index` of a benchmark with base seed `seed`.

@@ -29,7 +29,7 @@ struct BenchArgs {
   std::uint64_t seed = 1;
   std::string out, shard, sweep, plot, config;
   DrillKind drill = DrillKind::kShoot;
-  bool json = false, resume = false;
+  bool json = false, resume = false, check_invariants = false;
   bench::Plant plant = bench::Plant::kDynamic;
   int trials = 50;
   double time_limit_s = 8.0;
@@ -94,6 +94,10 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
       c->add_option("--out", a->out, "JSONL file, one line per match, appended as each ends");
   auto* o_resume =
       c->add_flag("--resume", a->resume, "continue --out: play only the matches missing from it");
+  auto* o_inv =
+      c->add_flag("--check-invariants", a->check_invariants,
+                  "goal-rate bench: check the invariants of docs/RELIABILITY.md every frame; "
+                  "a violation stops the bench (exit 1) naming the match");
   auto* o_shard = c->add_option("--shard", a->shard, "run shard i/N only (0 <= i < N)");
   c->add_option("--config", a->config, "YAML match config (scenario schema, no expect)");
   c->add_flag("--json", a->json, "print the summary as JSON");
@@ -115,6 +119,8 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
       Refuse(drill && sweep, "--drill and --sweep: choose one");
       Refuse((drill || sweep) && o_shard->count(), "--shard applies to the goal-rate bench only");
       Refuse((drill || sweep) && o_resume->count(), "--resume applies to the goal-rate bench only");
+      Refuse((drill || sweep) && o_inv->count(),
+             "--check-invariants applies to the goal-rate bench only");
       Refuse(drill && o_matches->count(), "--matches does not apply to --drill (use --trials)");
       Refuse(!drill && (o_trials->count() || o_limit->count()),
              "--trials and --time-limit apply to --drill only");
@@ -143,6 +149,7 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
       b.matches = a->matches;
       b.jobs = a->jobs;
       b.seed = a->seed;
+      b.check_invariants = a->check_invariants;
       if (!a->shard.empty()) std::tie(b.shard_index, b.shard_count) = bench::ParseShard(a->shard);
       ApplyControllerOptions(*ctl, o_home->count() > 0, o_away->count() > 0, &b.match);
       match::Validate(b.match);
@@ -308,6 +315,9 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
       // ones against this run), so none of the shard's is missing; the other shards'
       // are not this process's to report (merge does).
       PrintSummary(SummaryOf(records, {}), a->json);
+      if (b.check_invariants) {
+        std::fprintf(stderr, "invariants: 0 violations in %zu matches\n", records.size());
+      }
       return 0;
     };
   });

@@ -8,6 +8,7 @@
 #include <string>
 #include <utility>
 
+#include "bench/invariants.h"
 #include "io/files.h"
 #include "io/record.h"
 #include "io/scenario_io.h"
@@ -23,7 +24,7 @@ namespace {
 struct MatchArgs {
   match::MatchOptions opt;  // defaults, overwritten by the options given
   std::uint64_t seed = 1;
-  bool json = false, rule_stats = false;
+  bool json = false, rule_stats = false, check_invariants = false;
   std::string log, plot, record, config, plot_range, record_range;
 };
 
@@ -69,6 +70,9 @@ void AddMatchCommand(CLI::App& app, Handler* run) {
   c->add_option("--config", a->config, "YAML match config (scenario schema, no expect)");
   auto ctl = std::make_shared<ControllerArgs>();
   AddControllerOptions(c, ctl.get());
+  c->add_flag("--check-invariants", a->check_invariants,
+              "check finiteness, containment, overlaps, wheel limits, score and vision ids every "
+              "frame (docs/RELIABILITY.md); exit 1 on a violation");
   c->add_flag("--rule-stats", a->rule_stats,
               "report each fuzzy rule's share of the activation (JSON: rule_stats)");
   c->callback([=] {
@@ -108,6 +112,8 @@ void AddMatchCommand(CLI::App& app, Handler* run) {
         traj = std::make_unique<report::TrajectoryRecorder>();
         observers.Add(traj.get());
       }
+      std::optional<bench::InvariantChecker> check;
+      if (a->check_invariants) observers.Add(&check.emplace(cfg.sim));
       std::unique_ptr<report::VideoRecorder> video;
       if (!a->record.empty()) {
         const cv::Size size = opt.mode == match::Mode::kVision
@@ -145,6 +151,12 @@ void AddMatchCommand(CLI::App& app, Handler* run) {
             std::printf("    %6.2f %%  %s\n", 100.0 * s.activation_share, s.rule.c_str());
           }
         }
+      }
+      if (check) {
+        std::fprintf(stderr, "invariants: %ld violations in %ld frames\n", check->count(),
+                     check->frames());
+        for (const std::string& v : check->violations()) std::fprintf(stderr, "  %s\n", v.c_str());
+        if (check->count() > 0) return 1;
       }
       return 0;
     };

@@ -1,6 +1,7 @@
 # Experiments: statistics, summaries, shards, resume, merge checks, scenario checks.
 sb_add_test(bench_test
   SOURCES stats_test.cc summary_test.cc bench_test.cc scenario_check_test.cc posture_test.cc tune_test.cc
+          invariants_test.cc
   LIBS sb::bench LABELS bench)
 
 add_test(NAME bench.shard_merge.truth
