@@ -52,9 +52,10 @@ void InvariantChecker::OnFrame(const match::FrameInfo& f) {
       // circles do); the ball overlaps a robot closer than half side + radius.
       for (int j = 0; j < i; ++j) {
         const RobotState& q = s.robots[j];
-        if (q.active &&
-            std::hypot(q.pose.x - r.pose.x, q.pose.y - r.pose.y) < sim_.robot.size_m - tol_m_) {
-          Violation(t, name + " overlaps robot " + std::to_string(j));
+        const double d = std::hypot(q.pose.x - r.pose.x, q.pose.y - r.pose.y);
+        if (q.active && d < sim_.robot.size_m - tol_m_) {
+          Violation(t, name + " overlaps robot " + std::to_string(j) + " (centres " +
+                           std::to_string(std::lround(d * 1e3)) + " mm apart)");
         }
       }
       if (std::hypot(s.ball.pos.x - r.pose.x, s.ball.pos.y - r.pose.y) < half + r_ball - tol_m_) {
