@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -14,6 +15,27 @@
 
 namespace sb::io {
 namespace {
+
+// An integer field: a JSON integer that fits T. nlohmann's get<T> converts a float
+// (e.g. 3e19) to T without a check, which is undefined (found by fuzz_jsonl).
+template <typename T>
+T Integer(const json& v) {
+  if (!v.is_number_integer()) throw std::invalid_argument("expected an integer, got " + v.dump());
+  if (v.is_number_unsigned()) {
+    const auto u = v.get<std::uint64_t>();
+    if (u > static_cast<std::uint64_t>(std::numeric_limits<T>::max())) {
+      throw std::invalid_argument("integer " + v.dump() + " out of range");
+    }
+    return static_cast<T>(u);
+  }
+  const auto i = v.get<std::int64_t>();
+  if (i < static_cast<std::int64_t>(std::numeric_limits<T>::min()) ||
+      (i > 0 &&
+       static_cast<std::uint64_t>(i) > static_cast<std::uint64_t>(std::numeric_limits<T>::max()))) {
+    throw std::invalid_argument("integer " + v.dump() + " out of range");
+  }
+  return static_cast<T>(i);
+}
 
 using match::ControllerKind;
 using match::MatchResult;
@@ -48,10 +70,10 @@ TeamResult TeamFrom(const json& j) {
   TeamResult t;
   t.controller = Choice<ControllerKind>(j, "controller");
   t.color = Choice<TeamColor>(j, "color");
-  t.attack_sign = j.at("attack_sign").get<int>();
-  t.goals = j.at("goals").get<int>();
-  t.shots = j.at("shots").get<int>();
-  t.shots_on_target = j.at("shots_on_target").get<int>();
+  t.attack_sign = Integer<int>(j.at("attack_sign"));
+  t.goals = Integer<int>(j.at("goals"));
+  t.shots = Integer<int>(j.at("shots"));
+  t.shots_on_target = Integer<int>(j.at("shots_on_target"));
   t.possession = j.at("possession").get<double>();
   const json& f = j.at("time_to_first_shot_s");
   if (!f.is_null()) t.time_to_first_shot_s = f.get<double>();
@@ -60,7 +82,7 @@ TeamResult TeamFrom(const json& j) {
 
 match::ErrorStats StatsFrom(const json& j, const std::string& n_key, const std::string& prefix,
                             const std::string& unit) {
-  return {j.at(n_key).get<int>(), j.at(prefix + "_rmse_" + unit).get<double>(),
+  return {Integer<int>(j.at(n_key)), j.at(prefix + "_rmse_" + unit).get<double>(),
           j.at(prefix + "_p95_" + unit).get<double>(), j.at(prefix + "_max_" + unit).get<double>()};
 }
 
@@ -204,10 +226,10 @@ Record RecordFromJson(const json& j) {
     Record rec;
     rec.run = j.at("run");
     MatchResult& r = rec.result;
-    r.index = j.value("index", static_cast<std::int64_t>(-1));
+    r.index = j.contains("index") ? Integer<std::int64_t>(j.at("index")) : -1;
     // Sizes inside a file are checked before anything is sized by them (merge lists
     // the missing indices of the run).
-    const std::int64_t matches = rec.run.at("matches").get<std::int64_t>();
+    const std::int64_t matches = Integer<std::int64_t>(rec.run.at("matches"));
     if (matches < 1 || matches > kMaxMatches) {
       throw std::invalid_argument("run.matches " + std::to_string(matches) + " is not in 1.." +
                                   std::to_string(kMaxMatches));
@@ -216,7 +238,7 @@ Record RecordFromJson(const json& j) {
       throw std::invalid_argument("index " + std::to_string(r.index) + " is not in 0.." +
                                   std::to_string(matches - 1) + " (run.matches)");
     }
-    r.seed = j.at("seed").get<std::uint64_t>();
+    r.seed = Integer<std::uint64_t>(j.at("seed"));
     r.duration_s = rec.run.at("duration_s").get<double>();
     r.mode = Choice<match::Mode>(rec.run, "mode");
     r.swapped = j.at("swapped").get<bool>();
@@ -225,16 +247,16 @@ Record RecordFromJson(const json& j) {
     }
     r.home = TeamFrom(j.at("home"));
     r.away = TeamFrom(j.at("away"));
-    r.frames = j.at("frames").get<int>();
-    r.kickoffs = j.at("kickoffs").get<int>();
-    r.free_balls = j.at("free_balls").get<int>();
+    r.frames = Integer<int>(j.at("frames"));
+    r.kickoffs = Integer<int>(j.at("kickoffs"));
+    r.free_balls = Integer<int>(j.at("free_balls"));
     const json& v = j.at("vision");
     r.vision.ball_mm = StatsFrom(v, "ball_n", "ball", "mm");
     r.vision.robot_mm = StatsFrom(v, "robot_n", "robot", "mm");
     r.vision.heading_deg = StatsFrom(v, "robot_n", "heading", "deg");
     r.vision.ball_found_rate = v.at("ball_found_rate").get<double>();
     r.vision.window_hit_rate = v.at("window_hit_rate").get<double>();
-    r.vision.frames_dropped = v.at("frames_dropped").get<int>();
+    r.vision.frames_dropped = Integer<int>(v.at("frames_dropped"));
     r.predictor_mm = StatsFrom(j.at("predictor"), "n", "ball", "mm");
     for (const auto& g : j.at("goals")) {
       match::GoalEvent e;
@@ -243,7 +265,7 @@ Record RecordFromJson(const json& j) {
       e.ball = {g.at("x").get<double>(), g.at("y").get<double>()};
       r.goals.push_back(e);
     }
-    r.final_hash = j.at("final_hash").get<std::uint64_t>();
+    r.final_hash = Integer<std::uint64_t>(j.at("final_hash"));
     if (j.contains("timing")) {
       const json& t = j.at("timing");
       r.timing = {t.at("wall_s").get<double>(), t.at("realtime_factor").get<double>(),
