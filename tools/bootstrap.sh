@@ -4,7 +4,9 @@
 #
 #   tools/bootstrap.sh match [soccerbench match options]   default match, pictures in out/
 #   tools/bootstrap.sh test                                  whole test suite (what CI runs;
-#                                                            with CI=true also the nogl build)
+#                                                            with CI=true also the nogl build,
+#                                                            the suite under ASan + UBSan and
+#                                                            20 s of each fuzz target)
 #   tools/bootstrap.sh build                                 install + build only
 set -euo pipefail
 
@@ -20,6 +22,7 @@ packages=(
   libopencv-videoio-dev libopencv-calib3d-dev
   libosmesa6-dev libfuzzylite-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev parallel python3 libnlopt-cxx-dev
+  clang libclang-rt-14-dev
 )
 
 install_missing() {
@@ -78,6 +81,16 @@ case "$what" in
       [ -f build/nogl/CMakeCache.txt ] || cmake --preset nogl >&2
       cmake --build build/nogl -j"$jobs" >&2
       ctest --test-dir build/nogl -j"$jobs" --output-on-failure --timeout 600 "$@"
+      # The whole suite again under ASan + UBSan: any report fails its test (no recovery).
+      [ -f build/asan/CMakeCache.txt ] || cmake --preset asan >&2
+      cmake --build build/asan -j"$jobs" >&2
+      ASAN_OPTIONS=abort_on_error=1:detect_leaks=1 LSAN_OPTIONS=suppressions="$root/tools/lsan.supp" \
+        UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+        ctest --test-dir build/asan -j"$jobs" --output-on-failure --timeout 1800 "$@"
+      # libFuzzer (clang): every target for 20 s from its seed corpus.
+      [ -f build/fuzz/CMakeCache.txt ] || cmake --preset fuzz >&2
+      cmake --build build/fuzz -j"$jobs" --target fuzz_all >&2
+      tools/fuzz.sh build/fuzz 20
     fi
     ;;
   *)
