@@ -1,17 +1,89 @@
 #include "io/files.h"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
 #include <opencv2/imgcodecs.hpp>
 
 namespace sb::io {
 
+std::string ReadInputFile(const std::string& path, std::size_t max_bytes) {
+  std::error_code ec;
+  const auto st = std::filesystem::status(path, ec);
+  if (!std::filesystem::exists(st)) throw ConfigError(path + ": no such file");
+  if (std::filesystem::is_directory(st)) throw ConfigError(path + ": is a directory, not a file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(path + ": cannot open file");
+  // Read in pieces rather than trusting the size: a FIFO or /dev/stdin has none.
+  std::string out;
+  char buf[65536];
+  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+    out.append(buf, static_cast<std::size_t>(in.gcount()));
+    if (out.size() > max_bytes) {
+      throw ConfigError(path + ": larger than " + std::to_string(max_bytes) +
+                        " bytes, the limit for this input");
+    }
+  }
+  if (in.bad()) throw ConfigError(path + ": read error");
+  return out;
+}
+
+std::string WriteTarget(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_symlink(path, ec)) return path;
+  const std::filesystem::path t = std::filesystem::weakly_canonical(path, ec);
+  return ec ? path : t.string();
+}
+
+void CheckOutputPath(const std::string& option, const std::string& path,
+                     const std::vector<std::string>& inputs, bool image) {
+  if (path.empty()) return;
+  const std::string what = option + " " + path + ": ";
+  const std::filesystem::path target(WriteTarget(path));
+  std::error_code ec;
+  const auto st = std::filesystem::status(target, ec);
+  if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) {
+    throw ConfigError(what + "exists and is not a regular file (refusing to replace it)");
+  }
+  const std::filesystem::path dir =
+      target.parent_path().empty() ? std::filesystem::path(".") : target.parent_path();
+  if (!std::filesystem::is_directory(dir, ec)) {
+    throw ConfigError(what + "folder '" + dir.string() + "' does not exist");
+  }
+  if (::access(dir.c_str(), W_OK) != 0) {
+    throw ConfigError(what + "folder '" + dir.string() + "' is not writable");
+  }
+  for (const std::string& in : inputs) {
+    if (!in.empty() && std::filesystem::equivalent(target, in, ec)) {
+      throw ConfigError(what + "is also an input (" + in + "); refusing to overwrite it");
+    }
+  }
+  if (image && !cv::haveImageWriter(path)) {
+    throw ConfigError(what + "no image writer for this extension (use .png or .jpg)");
+  }
+}
+
+void CheckDistinctOutputs(const std::vector<std::pair<std::string, std::string>>& outputs) {
+  std::vector<std::pair<std::string, std::filesystem::path>> seen;
+  for (const auto& [option, path] : outputs) {
+    if (path.empty()) continue;
+    std::error_code ec;
+    std::filesystem::path p = std::filesystem::weakly_canonical(WriteTarget(path), ec);
+    if (ec) p = std::filesystem::absolute(path, ec);
+    for (const auto& [prev_option, prev] : seen) {
+      if (prev == p) throw ConfigError(option + " " + path + ": same file as " + prev_option);
+    }
+    seen.emplace_back(option, p);
+  }
+}
+
 std::string TempPathFor(const std::string& path) {
-  const std::filesystem::path p(path);
+  const std::filesystem::path p(WriteTarget(path));
   const std::string name =
       "." + p.stem().string() + ".tmp" + std::to_string(::getpid()) + p.extension().string();
   return (p.parent_path() / name).string();
@@ -19,14 +91,29 @@ std::string TempPathFor(const std::string& path) {
 
 void CommitTemp(const std::string& tmp, const std::string& path) {
   std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
+  std::filesystem::rename(tmp, WriteTarget(path), ec);
   if (ec) {
     std::filesystem::remove(tmp, ec);
     throw ConfigError(path + ": cannot write (rename failed)");
   }
 }
 
+namespace {
+
+// The temp-and-rename path is for regular files only: a device, a FIFO or
+// /dev/stdout would be replaced by a regular file.
+void RefuseNonRegular(const std::string& path) {
+  std::error_code ec;
+  const auto st = std::filesystem::status(path, ec);
+  if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) {
+    throw ConfigError(path + ": exists and is not a regular file (refusing to replace it)");
+  }
+}
+
+}  // namespace
+
 void WriteFileAtomic(const std::string& path, const std::string& contents) {
+  RefuseNonRegular(path);
   const std::string tmp = TempPathFor(path);
   {
     std::ofstream out(tmp, std::ios::binary);
@@ -43,6 +130,7 @@ void WriteFileAtomic(const std::string& path, const std::string& contents) {
 }
 
 void WriteImage(const std::string& path, const cv::Mat& img) {
+  RefuseNonRegular(path);
   const std::string tmp = TempPathFor(path);
   bool ok = false;
   try {
@@ -56,6 +144,67 @@ void WriteImage(const std::string& path, const cv::Mat& img) {
     throw ConfigError(path + ": cannot write image (unknown extension or unwritable folder)");
   }
   CommitTemp(tmp, path);
+}
+
+namespace {
+
+// Sends stderr to /dev/null while alive (image decoding is single-threaded here).
+class QuietStderr {
+ public:
+  QuietStderr() : saved_(::dup(2)) {
+    const int null = ::open("/dev/null", O_WRONLY);
+    if (null >= 0) {
+      ::dup2(null, 2);
+      ::close(null);
+    }
+  }
+  ~QuietStderr() {
+    if (saved_ >= 0) {
+      ::dup2(saved_, 2);
+      ::close(saved_);
+    }
+  }
+  QuietStderr(const QuietStderr&) = delete;
+  QuietStderr& operator=(const QuietStderr&) = delete;
+
+ private:
+  int saved_;
+};
+
+}  // namespace
+
+cv::Mat ReadCameraImage(const std::string& path, cv::Size expected) {
+  return DecodeCameraImage(ReadInputFile(path, kMaxImageBytes), path, expected);
+}
+
+cv::Mat DecodeCameraImage(const std::string& bytes, const std::string& path, cv::Size expected,
+                          bool quiet) {
+  if (bytes.empty()) throw ConfigError(path + ": not a readable PNG/JPEG image (empty file)");
+  const cv::Mat raw(1, static_cast<int>(bytes.size()), CV_8U, const_cast<char*>(bytes.data()));
+  cv::Mat img;
+  try {
+    // libpng and libjpeg print their own complaints on stderr; ours is the one line.
+    std::optional<QuietStderr> silence;
+    if (quiet) silence.emplace();
+    img = cv::imdecode(raw, cv::IMREAD_UNCHANGED);
+  } catch (const cv::Exception& e) {
+    throw ConfigError(path + ": cannot decode image: " + e.err);
+  }
+  if (img.empty()) throw ConfigError(path + ": not a readable PNG/JPEG image");
+  const auto describe = [&] { return std::to_string(img.cols) + "x" + std::to_string(img.rows); };
+  if (img.depth() != CV_8U) {
+    throw ConfigError(path + ": " + describe() + " image is not 8 bits per channel");
+  }
+  if (img.channels() == 1) throw ConfigError(path + ": grayscale image; expected colour");
+  if (img.channels() == 4) {
+    throw ConfigError(path + ": image has an alpha channel; expected plain RGB");
+  }
+  if (img.channels() != 3) throw ConfigError(path + ": image is not 3-channel colour");
+  if (img.size() != expected) {
+    throw ConfigError(path + ": image is " + describe() + ", calibration is " +
+                      std::to_string(expected.width) + "x" + std::to_string(expected.height));
+  }
+  return img;
 }
 
 }  // namespace sb::io

@@ -2,8 +2,11 @@
 // Output files that are never half-written: a temporary beside the target,
 // renamed into place once complete. Also the error type of every reader.
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <opencv2/core.hpp>
 
@@ -15,6 +18,25 @@ class ConfigError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Reads a whole input file of at most `max_bytes`; throws ConfigError "path: why" when it
+/// is missing, a directory, unreadable or larger (the refusal names the limit).
+std::string ReadInputFile(const std::string& path, std::size_t max_bytes);
+
+/// Checks before a run starts that output `path`, given by `option`, can be written:
+/// its folder exists and is writable, an existing target is a regular file (a symlink
+/// is judged by what it points at), it is none of `inputs` (same file), and for an
+/// image the extension has a writer. Throws ConfigError "option path: why".
+void CheckOutputPath(const std::string& option, const std::string& path,
+                     const std::vector<std::string>& inputs = {}, bool image = false);
+
+/// Refuses two outputs of one run that are the same file: {option, path} pairs, empty
+/// paths skipped. Throws ConfigError "option path: same file as option2".
+void CheckDistinctOutputs(const std::vector<std::pair<std::string, std::string>>& outputs);
+
+/// The file a write to `path` lands in: a symlink's target, else `path` itself. A
+/// symlink is written through, never replaced by a regular file.
+std::string WriteTarget(const std::string& path);
+
 /// A temporary path beside `path` with the same extension (so writers that
 /// pick the format from the extension still work), e.g. "dir/.frame.tmp1234.png".
 std::string TempPathFor(const std::string& path);
@@ -24,6 +46,20 @@ void CommitTemp(const std::string& tmp, const std::string& path);
 
 /// Writes `contents` to `path` atomically (temporary file, then rename).
 void WriteFileAtomic(const std::string& path, const std::string& contents);
+
+/// The largest camera image file read (a 640x480 PNG is under 1 MB).
+inline constexpr std::size_t kMaxImageBytes = std::size_t{64} << 20;
+
+/// Reads a camera image for the vision pipeline: at most kMaxImageBytes, 8-bit
+/// 3-channel colour (grayscale, alpha and 16-bit refused by name), of size `expected`.
+/// Throws ConfigError "path: why".
+cv::Mat ReadCameraImage(const std::string& path, cv::Size expected);
+
+/// As ReadCameraImage, from the file's bytes; `path` names it in messages. `quiet`
+/// silences stderr while decoding (libpng prints its own line; ours is the message),
+/// which is not thread-safe: the fuzzer passes false to keep sanitizer reports.
+cv::Mat DecodeCameraImage(const std::string& bytes, const std::string& path, cv::Size expected,
+                          bool quiet = true);
 
 /// Writes an image (PNG/JPEG by extension) atomically; throws ConfigError on failure.
 void WriteImage(const std::string& path, const cv::Mat& img);

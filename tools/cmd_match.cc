@@ -8,6 +8,7 @@
 #include <string>
 #include <utility>
 
+#include "bench/invariants.h"
 #include "io/files.h"
 #include "io/record.h"
 #include "io/scenario_io.h"
@@ -23,7 +24,7 @@ namespace {
 struct MatchArgs {
   match::MatchOptions opt;  // defaults, overwritten by the options given
   std::uint64_t seed = 1;
-  bool json = false, rule_stats = false;
+  bool json = false, rule_stats = false, check_invariants = false;
   std::string log, plot, record, config, plot_range, record_range;
 };
 
@@ -52,12 +53,12 @@ void AddMatchCommand(CLI::App& app, Handler* run) {
   auto cli = std::make_shared<match::MatchOptions>();
   auto* o_home = AddChoiceOption(c, "--home", &cli->yellow_controller, "home (yellow) controller");
   auto* o_away = AddChoiceOption(c, "--away", &cli->blue_controller, "away (blue) controller");
-  auto* o_seed = c->add_option("--seed", a->seed, "match seed (default 1)");
+  auto* o_seed = c->add_option("--seed", a->seed, "match seed (default 1)")->check(SeedCheck());
   auto* o_dur = c->add_option("--duration", cli->duration_s, "simulated seconds (default 300)")
-                    ->check(CLI::Range(0.001, 86400.0));
+                    ->check(Within(0.001, 86400.0));
   auto* o_mode = AddChoiceOption(c, "--mode", &cli->mode, "observation source");
   auto* o_lat = c->add_option("--latency-ms", cli->latency_ms, "actuation latency (default 35)")
-                    ->check(CLI::Range(0, 2000));
+                    ->check(Within(0, 2000));
   auto* o_pred = AddChoiceOption(c, "--predictor", &cli->predictor, "ball filter");
   auto* o_cal = AddChoiceOption(c, "--calibration", &cli->calib_model, "image -> world model");
   c->add_flag("--json", a->json, "print one JSON object");
@@ -69,6 +70,9 @@ void AddMatchCommand(CLI::App& app, Handler* run) {
   c->add_option("--config", a->config, "YAML match config (scenario schema, no expect)");
   auto ctl = std::make_shared<ControllerArgs>();
   AddControllerOptions(c, ctl.get());
+  c->add_flag("--check-invariants", a->check_invariants,
+              "check finiteness, containment, overlaps, wheel limits, score and vision ids every "
+              "frame (docs/RELIABILITY.md); exit 1 on a violation");
   c->add_flag("--rule-stats", a->rule_stats,
               "report each fuzzy rule's share of the activation (JSON: rule_stats)");
   c->callback([=] {
@@ -94,6 +98,12 @@ void AddMatchCommand(CLI::App& app, Handler* run) {
       match::MatchConfig cfg = match::BuildMatchConfig(opt);
       cfg.collect_rule_stats = a->rule_stats;
 
+      std::vector<std::string> inputs = ControllerInputs(*ctl);
+      inputs.push_back(a->config);
+      io::CheckOutputPath("--log", a->log, inputs);
+      io::CheckOutputPath("--plot", a->plot, inputs, /*image=*/true);
+      io::CheckOutputPath("--record", a->record, inputs);
+      io::CheckDistinctOutputs({{"--log", a->log}, {"--plot", a->plot}, {"--record", a->record}});
       const auto [t0, t1] = ParseRange(a->plot_range, "--plot-range");
       const auto [r0, r1] = ParseRange(a->record_range, "--record-range");
       match::ObserverList observers;
@@ -102,6 +112,8 @@ void AddMatchCommand(CLI::App& app, Handler* run) {
         traj = std::make_unique<report::TrajectoryRecorder>();
         observers.Add(traj.get());
       }
+      std::optional<bench::InvariantChecker> check;
+      if (a->check_invariants) observers.Add(&check.emplace(cfg.sim));
       std::unique_ptr<report::VideoRecorder> video;
       if (!a->record.empty()) {
         const cv::Size size = opt.mode == match::Mode::kVision
@@ -139,6 +151,12 @@ void AddMatchCommand(CLI::App& app, Handler* run) {
             std::printf("    %6.2f %%  %s\n", 100.0 * s.activation_share, s.rule.c_str());
           }
         }
+      }
+      if (check) {
+        std::fprintf(stderr, "invariants: %ld violations in %ld frames\n", check->count(),
+                     check->frames());
+        for (const std::string& v : check->violations()) std::fprintf(stderr, "  %s\n", v.c_str());
+        if (check->count() > 0) return 1;
       }
       return 0;
     };

@@ -91,7 +91,7 @@ void AddNetOptions(CLI::App* c, NetArgs* n) {
   c->add_option("--placement-port", n->placement_port, "VSSRef_Placement port (default 10004)");
   c->add_option("--port-offset", n->port_offset,
                 "added to every port, so instances run side by side (default 0)")
-      ->check(CLI::Range(0, 60000));
+      ->check(Within(0, 60000));
 }
 
 struct ServeArgs {
@@ -135,27 +135,27 @@ void AddServeCommands(CLI::App& app, Handler* run) {
   c->add_option("--blue", a->blue, "blue (away) side (default fuzzy)");
   auto* o_dur =
       c->add_option("--duration", a->duration_s, "simulated seconds per match (default 300)")
-          ->check(CLI::Range(0.001, 86400.0));
-  c->add_option("--seed", a->seed, "match seed (default 1)");
+          ->check(Within(0.001, 86400.0));
+  c->add_option("--seed", a->seed, "match seed (default 1)")->check(SeedCheck());
   auto* o_matches = c->add_option("--matches", a->matches, "matches in a row (default 1)")
-                        ->check(CLI::Range(1, 100000));
+                        ->check(Within(1, 100000));
   c->add_option("--speed", a->speed,
                 "realtime (FIRASim's pace), max, or a factor (default "
                 "realtime)");
   c->add_flag("--sync", a->sync, "lockstep: each period waits for every external robot's command");
   c->add_option("--sync-timeout-ms", a->sync_timeout_ms,
                 "lockstep: wall ms to wait before going on with the last commands (default 200)")
-      ->check(CLI::Range(1, 60000));
+      ->check(Within(1, 60000));
   AddChoiceOption(c, "--feed", &a->feed,
                   "what the Environment carries: the truth, or our camera -> vision -> filters");
   c->add_option("--period-ms", a->period_ms, "simulated ms per frame (default 16, FIRASim's)")
-      ->check(CLI::Range(1, 1000));
+      ->check(Within(1, 1000));
   c->add_option("--latency-ms", a->latency_ms,
                 "actuation latency, both sides alike (default 35, as in match)")
-      ->check(CLI::Range(0, 2000));
+      ->check(Within(0, 2000));
   c->add_option("--stoppage-ms", a->stoppage_ms,
                 "simulated ms of each kickoff / free-ball stoppage (placements; default 500)")
-      ->check(CLI::Range(0, 60000));
+      ->check(Within(0, 60000));
   c->add_option("--scenario", a->scenarios,
                 "play scenario files instead of a match; exit 0 only when all hold")
       ->check(CLI::ExistingFile);
@@ -303,12 +303,12 @@ void AddServeCommands(CLI::App& app, Handler* run) {
   cl->add_flag("--switch-sides", ca->switch_sides_at_half, "the goals swap at the second half");
   cl->add_option("--lead-ms", ca->lead_ms,
                  "act on the state predicted this far ahead (the server's latency; default 35)")
-      ->check(CLI::Range(0, 2000));
+      ->check(Within(0, 2000));
   cl->add_option("--duration", ca->duration_s, "stop after this simulated time (default: at HALT)")
-      ->check(CLI::Range(0.0, 86400.0));
+      ->check(Within(0.0, 86400.0));
   cl->add_option("--idle-timeout-ms", ca->idle_timeout_ms,
                  "stop when no frame comes for this long (default 3000)")
-      ->check(CLI::Range(1, 600000));
+      ->check(Within(1, 600000));
   cl->add_flag("--keep-going", ca->keep_going,
                "play on after HALT (serve --matches N); stops when frames stop coming");
   cl->add_flag("--json", *json, "print the client's counters as JSON");
