@@ -59,6 +59,14 @@ void ScenarioProbe::OnRestart(double time_s, bool kickoff) {
   touch_.Reset();
 }
 
+std::string ChecksText(const ScenarioOutcome& o) {
+  std::ostringstream out;
+  for (const auto& ch : o.checks) {
+    out << "    " << (ch.passed ? "ok   " : "FAIL ") << ch.name << ": " << ch.measured << "\n";
+  }
+  return out.str();
+}
+
 ScenarioOutcome Evaluate(const Scenario& s, const MatchResult& r, const ScenarioProbe& probe) {
   ScenarioOutcome out;
   out.name = s.name;

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "common/field.h"
 #include "match/metrics.h"
 #include "match/observer.h"
@@ -78,5 +80,18 @@ struct ScenarioOutcome {
 
 /// Evaluates the checks on a finished match.
 ScenarioOutcome Evaluate(const Scenario& s, const MatchResult& r, const ScenarioProbe& probe);
+
+/// The checks as a JSON array of {"check", "passed", "measured"} (json or ordered_json).
+template <typename Json>
+Json ChecksJson(const ScenarioOutcome& o) {
+  Json checks = Json::array();
+  for (const auto& ch : o.checks) {
+    checks.push_back({{"check", ch.name}, {"passed", ch.passed}, {"measured", ch.measured}});
+  }
+  return checks;
+}
+
+/// The checks as text: one indented "ok   name: measured" or "FAIL ..." line each.
+std::string ChecksText(const ScenarioOutcome& o);
 
 }  // namespace sb::bench

@@ -393,9 +393,7 @@ void MatchRunner::Impl::Sense() {
   for (int team = 0; team < 2; ++team) {
     if (external[team]) {
       for (int id = 0; id < kRobotsPerTeam; ++id) {
-        const int i = team * kRobotsPerTeam + id;
-        cmds[i] = external_cmds[i];
-        info.phases[i] = "external";
+        info.phases[team * kRobotsPerTeam + id] = "external";  // commands: Advance
       }
       continue;
     }

@@ -178,12 +178,7 @@ class Session {
     for (int team = 0; team < 2; ++team) {
       if (!placements_[team]) continue;
       WorldState s = runner_.world();
-      for (const RobotPlacement& r : placements_[team]->robots) {
-        RobotState& rs = s.robot(r.id);
-        rs.pose = r.pose;
-        rs.twist = {};
-        rs.wheel = {};
-      }
+      for (const RobotPlacement& r : placements_[team]->robots) PutAtRest(&s.robot(r.id), r.pose);
       if (TryPlace(s)) {
         stats_.teams[team].placements +=
             static_cast<std::int64_t>(placements_[team]->robots.size());
@@ -193,6 +188,12 @@ class Session {
     }
     placements_ = {};
     SendReferee(Foul::kGameOn, std::nullopt, 0, resume_ms);
+  }
+
+  static void PutAtRest(RobotState* r, const Pose2& pose) {
+    r->pose = pose;
+    r->twist = {};
+    r->wheel = {};
   }
 
   bool TryPlace(const WorldState& s) {
@@ -223,11 +224,8 @@ class Session {
       WorldState s = runner_.world();
       if (pkt->ball) s.ball = *pkt->ball;
       for (const RobotPlacement& r : pkt->robots) {
-        RobotState& rs = s.robot(r.id);
-        rs.pose = r.pose;
-        rs.twist = {};
-        rs.wheel = {};
-        rs.active = r.active;
+        PutAtRest(&s.robot(r.id), r.pose);
+        s.robot(r.id).active = r.active;  // FIRASim's turnon
       }
       if (!TryPlace(s)) {
         ++stats_.teams[0].dropped;
@@ -253,13 +251,17 @@ class Session {
     }
   }
 
-  bool AllFresh() const {
-    const WorldState& w = runner_.world();
-    for (int i = 0; i < kNumRobots; ++i) {
-      if (opt_.external[i / kRobotsPerTeam] && w.robots[i].active && !fresh_[i]) return false;
+  // An external team with an active robot not commanded since the last frame.
+  bool Waiting(int team) const {
+    if (!opt_.external[team]) return false;
+    for (int id = 0; id < kRobotsPerTeam; ++id) {
+      const int i = team * kRobotsPerTeam + id;
+      if (runner_.world().robots[i].active && !fresh_[i]) return true;
     }
-    return true;
+    return false;
   }
+
+  bool AllFresh() const { return !Waiting(0) && !Waiting(1); }
 
   // The datagrams of this period: in lockstep, until every external robot is
   // commanded (frame 0 is resent until the teams are up); then whatever is queued.
@@ -274,14 +276,7 @@ class Session {
         const double left_ms = limit_ms - MsSince(t0);
         if (left_ms <= 0) {
           for (int team = 0; team < 2; ++team) {
-            if (!opt_.external[team]) continue;
-            for (int id = 0; id < kRobotsPerTeam; ++id) {
-              const int i = team * kRobotsPerTeam + id;
-              if (runner_.world().robots[i].active && !fresh_[i]) {
-                ++stats_.teams[team].late;
-                break;
-              }
-            }
+            if (Waiting(team)) ++stats_.teams[team].late;
           }
           break;
         }

@@ -83,18 +83,13 @@ void AddScenarioCommand(CLI::App& app, Handler* run) {
         }
         all = all && o.passed;
         if (args->json) {
-          nlohmann::json checks = nlohmann::json::array();
-          for (const auto& ch : o.checks) {
-            checks.push_back(
-                {{"check", ch.name}, {"passed", ch.passed}, {"measured", ch.measured}});
-          }
           out.push_back({{"scenario", o.name},
                          {"file", file},
                          {"controller", ctl},
                          {"passed", o.passed},
                          {"expected_failure", o.expected_failure},
                          {"expectations_met", o.expectations_met},
-                         {"checks", checks},
+                         {"checks", bench::ChecksJson<nlohmann::json>(o)},
                          {"score", {{"yellow", r.home.goals}, {"blue", r.away.goals}}},
                          {"timing", {{"wall_s", r.timing.wall_s}}}});
         } else {
@@ -103,11 +98,7 @@ void AddScenarioCommand(CLI::App& app, Handler* run) {
           std::cout << verdict << "  " << o.name << " [" << ctl << ", "
                     << ChoiceName(s.options.mode) << "]";
           if (o.expected_failure) std::cout << "  (expected to fail with " << ctl << ")";
-          std::cout << "\n";
-          for (const auto& ch : o.checks) {
-            std::cout << "    " << (ch.passed ? "ok   " : "FAIL ") << ch.name << ": " << ch.measured
-                      << "\n";
-          }
+          std::cout << "\n" << bench::ChecksText(o);
         }
       }
       if (args->json) std::cout << out.dump(2) << "\n";

@@ -232,23 +232,15 @@ void AddServeCommands(CLI::App& app, Handler* run) {
           const bench::ScenarioOutcome o = bench::Evaluate(s, r.match, probe);
           all = all && o.passed;
           if (a->json) {
-            nlohmann::ordered_json checks = nlohmann::ordered_json::array();
-            for (const auto& ch : o.checks) {
-              checks.push_back(
-                  {{"check", ch.name}, {"passed", ch.passed}, {"measured", ch.measured}});
-            }
             outcomes.push_back({{"scenario", o.name},
                                 {"file", file},
                                 {"passed", o.passed},
-                                {"checks", checks},
+                                {"checks", bench::ChecksJson<nlohmann::ordered_json>(o)},
                                 {"record", record_json(s.options, s.seed, 1, r, -1)}});
           } else {
             std::cout << (o.passed ? "PASS" : "FAIL") << "  " << o.name << " [serve, " << a->yellow
-                      << " v " << a->blue << "]\n";
-            for (const auto& ch : o.checks) {
-              std::cout << "    " << (ch.passed ? "ok   " : "FAIL ") << ch.name << ": "
-                        << ch.measured << "\n";
-            }
+                      << " v " << a->blue << "]\n"
+                      << bench::ChecksText(o);
           }
         }
         if (a->json) std::cout << outcomes.dump(2) << "\n";
