@@ -84,18 +84,31 @@ void ReadCameraConfig(StrictMap& map, camera::CameraConfig* config) {
     ReadColor(m, "wall", &p.wall);
     ReadColor(m, "wall_top", &p.wall_top);
     ReadColor(m, "surround", &p.surround);
-    ReadColor(m, "ball", &p.ball);
-    ReadColor(m, "yellow", &p.yellow);
-    ReadColor(m, "blue", &p.blue);
-    ReadColor(m, "id0", &p.id[0]);
-    ReadColor(m, "id1", &p.id[1]);
-    ReadColor(m, "id2", &p.id[2]);
     ReadColor(m, "robot_top", &p.robot_top);
     ReadColor(m, "robot_side", &p.robot_side);
+    // Every other key paints a colour class (ball, yellow, blue, red, cyan, ...).
+    for (const std::string& key : m.Keys()) {
+      if (key == "field" || key == "line" || key == "wall" || key == "wall_top" ||
+          key == "surround" || key == "robot_top" || key == "robot_side") {
+        continue;
+      }
+      if (key.empty() ||
+          key.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos) {
+        m.Fail(m.Raw(key), key, "a colour-class name is lowercase letters, digits and _");
+      }
+      cv::Vec3b bgr;
+      ReadColor(m, key, &bgr);
+      bool known = false;
+      for (camera::ClassColor& cc : p.classes) {
+        if (cc.name == key) {
+          cc.bgr = bgr;
+          known = true;
+        }
+      }
+      if (!known) p.classes.push_back({key, bgr});
+    }
     m.Finish();
   }
-  map.Get("patch_size_m", &c.patch_size_m);
-  map.Get("patch_offset_m", &c.patch_offset_m);
   map.Finish();
   try {
     c.Validate();

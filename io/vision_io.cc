@@ -162,32 +162,63 @@ void SaveCalibration(const std::string& path, const vision::Calibration& calib) 
   WriteFileAtomic(path, CalibrationToYaml(calib));
 }
 
+namespace {
+
+// One HSV box from `{h: [lo, hi], s: [lo, hi], v: [lo, hi]}`; channels absent keep
+// `base`'s values unless `need_all`.
+vision::HsvRange ParseRange(StrictMap& m, const YAML::Node& at, vision::HsvRange base,
+                            bool need_all) {
+  auto pair = [&](const char* key, int hi, int* lo_out, int* hi_out) {
+    if (!m.Has(key)) {
+      if (need_all) m.Fail(at, key, "is missing (a new class needs h, s and v)");
+      return;
+    }
+    std::vector<int> v;
+    m.Get(key, &v);
+    if (v.size() != 2 || v[0] < 0 || v[1] < 0 || v[0] > hi || v[1] > hi) {
+      m.Fail(m.Raw(key), key, "must be [lo, hi] within 0.." + std::to_string(hi));
+    }
+    if (std::string(key) != "h" && v[0] > v[1]) m.Fail(m.Raw(key), key, "lo > hi");
+    *lo_out = v[0];
+    *hi_out = v[1];
+  };
+  pair("h", 180, &base.h_min, &base.h_max);
+  pair("s", 255, &base.s_min, &base.s_max);
+  pair("v", 255, &base.v_min, &base.v_max);
+  m.Finish();
+  return base;
+}
+
+}  // namespace
+
 vision::ColorClasses ParseColorClasses(StrictMap& map) {
   vision::ColorClasses c;
-  for (int i = 1; i < vision::kNumColorClasses; ++i) {
-    const auto cls = static_cast<vision::ColorClass>(i);
-    const std::string name = vision::ColorClassName(cls);
-    if (!map.Has(name)) {
-      map.Raw(name);
-      continue;
+  for (const std::string& name : map.Keys()) {
+    const YAML::Node node = map.Raw(name);
+    if (name.empty() || name == "none" ||
+        name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos) {
+      map.Fail(node, name, "a colour-class name is lowercase letters, digits and _ (not 'none')");
     }
-    StrictMap m = map.Child(name);
-    vision::HsvRange& r = c.at(cls);
-    auto pair = [&](const char* key, int hi, int* lo_out, int* hi_out) {
-      if (!m.Has(key)) return;
-      std::vector<int> v;
-      m.Get(key, &v);
-      if (v.size() != 2 || v[0] < 0 || v[1] < 0 || v[0] > hi || v[1] > hi) {
-        m.Fail(m.Raw(key), key, "must be [lo, hi] within 0.." + std::to_string(hi));
+    const vision::NamedColorClass* known = c.Get(name);
+    std::vector<vision::HsvRange> ranges;
+    if (node.IsSequence()) {
+      // A list is a union of boxes and replaces the class; each box is complete.
+      if (node.size() == 0 || node.size() > 16) {
+        map.Fail(node, name, "a list of 1 to 16 HSV ranges");
       }
-      if (std::string(key) != "h" && v[0] > v[1]) m.Fail(m.Raw(key), key, "lo > hi");
-      *lo_out = v[0];
-      *hi_out = v[1];
-    };
-    pair("h", 180, &r.h_min, &r.h_max);
-    pair("s", 255, &r.s_min, &r.s_max);
-    pair("v", 255, &r.v_min, &r.v_max);
-    m.Finish();
+      for (std::size_t k = 0; k < node.size(); ++k) {
+        StrictMap m(node[k], map.file(), name + "[" + std::to_string(k) + "]");
+        if (!node[k].IsMap()) map.Fail(node[k], name, "each range is {h: [lo, hi], s: .., v: ..}");
+        ranges.push_back(ParseRange(m, node[k], {}, true));
+      }
+    } else if (node.IsMap()) {
+      StrictMap m = map.Child(name);
+      ranges.push_back(
+          ParseRange(m, node, known ? known->ranges.front() : vision::HsvRange{}, !known));
+    } else {
+      map.Fail(node, name, "must be {h: [lo, hi], s: [lo, hi], v: [lo, hi]} or a list of them");
+    }
+    c.Set(name, std::move(ranges));
   }
   return c;
 }
@@ -211,11 +242,23 @@ vision::ColorClasses ParseColorClassesFile(const YAML::Node& root, const std::st
 std::string ColorClassesToYaml(const vision::ColorClasses& classes) {
   std::ostringstream out;
   out << kColorsHeader;
-  for (int i = 1; i < vision::kNumColorClasses; ++i) {
-    const auto cls = static_cast<vision::ColorClass>(i);
-    const vision::HsvRange& r = classes.at(cls);
-    out << vision::ColorClassName(cls) << ": {h: [" << r.h_min << ", " << r.h_max << "], s: ["
-        << r.s_min << ", " << r.s_max << "], v: [" << r.v_min << ", " << r.v_max << "]}\n";
+  const auto box = [&](const vision::HsvRange& r) {
+    out << "{h: [" << r.h_min << ", " << r.h_max << "], s: [" << r.s_min << ", " << r.s_max
+        << "], v: [" << r.v_min << ", " << r.v_max << "]}";
+  };
+  for (const vision::NamedColorClass& k : classes.classes) {
+    out << k.name << ": ";
+    if (k.ranges.size() == 1) {
+      box(k.ranges.front());
+    } else {
+      out << "[";
+      for (std::size_t i = 0; i < k.ranges.size(); ++i) {
+        if (i) out << ", ";
+        box(k.ranges[i]);
+      }
+      out << "]";
+    }
+    out << "\n";
   }
   return out.str();
 }

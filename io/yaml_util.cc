@@ -105,6 +105,21 @@ StrictMap::StrictMap(YAML::Node node, std::string file, std::string path)
 
 bool StrictMap::Has(const std::string& key) const { return node_ && node_.IsMap() && node_[key]; }
 
+std::vector<std::string> StrictMap::Keys() const {
+  std::vector<std::string> out;
+  if (!node_ || !node_.IsMap()) return out;
+  for (const auto& kv : node_) {
+    std::string k;
+    try {
+      k = kv.first.as<std::string>();
+    } catch (const YAML::Exception&) {
+      Fail(kv.first, "?", "a key must be a string");
+    }
+    out.push_back(k);
+  }
+  return out;
+}
+
 StrictMap StrictMap::Child(const std::string& key) {
   used_.insert(key);
   const YAML::Node v = Has(key) ? node_[key] : YAML::Node(YAML::NodeType::Map);

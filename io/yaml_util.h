@@ -9,6 +9,7 @@
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "common/choice.h"
 #include "io/files.h"
@@ -69,6 +70,9 @@ class StrictMap {
     if (!Has(key)) Fail(node_, key, "is missing");
     Get(key, out);
   }
+
+  /// Every key, in file order.
+  std::vector<std::string> Keys() const;
 
   /// The nested mapping under `key` (an empty map when absent).
   StrictMap Child(const std::string& key);

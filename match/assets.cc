@@ -17,10 +17,13 @@ std::uint64_t VisionAssetsKey(const MatchConfig& c) {
   h.Add(camera::StaticSceneKey(c.camera));
 #endif
   h.Add(static_cast<std::uint64_t>(c.options.calib_model));
-  for (int i = 1; i < vision::kNumColorClasses; ++i) {
-    const vision::HsvRange& r = c.vision.colors.at(static_cast<vision::ColorClass>(i));
-    for (int v : {r.h_min, r.h_max, r.s_min, r.s_max, r.v_min, r.v_max}) {
-      h.Add(static_cast<std::uint64_t>(v));
+  for (const vision::NamedColorClass& k : c.vision.colors.classes) {
+    for (const char ch : k.name) h.Add(static_cast<std::uint64_t>(static_cast<unsigned char>(ch)));
+    h.Add(static_cast<std::uint64_t>(k.ranges.size()));
+    for (const vision::HsvRange& r : k.ranges) {
+      for (int v : {r.h_min, r.h_max, r.s_min, r.s_max, r.v_min, r.v_max}) {
+        h.Add(static_cast<std::uint64_t>(v));
+      }
     }
   }
   return h.value();

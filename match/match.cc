@@ -89,12 +89,10 @@ MatchConfig BuildMatchConfig(const MatchOptions& o) {
   if (o.camera.drop_rate) im.drop_rate = *o.camera.drop_rate;
   if (o.camera.tilt_deg) c.camera.model.tilt_deg = *o.camera.tilt_deg;
   if (o.camera.k1) c.camera.model.k1 = *o.camera.k1;
-  c.vision.robot = c.sim.robot;
   c.vision.ball = c.sim.ball;
   c.vision.period_s = period_s;
   c.vision.exposure_s = std::max(c.vision.exposure_s, im.exposure_s);
-  c.vision.patch_size_m = c.camera.patch_size_m;
-  c.vision.patch_offset_m = c.camera.patch_offset_m;
+  c.vision.patterns = c.camera.patterns;
   c.predictor.field = c.sim.field;
   c.predictor.ball = c.sim.ball;
   c.strategy.robot = c.sim.robot;

@@ -1,5 +1,7 @@
 #include "vision/ball_detector.h"
 
+#include "common/pattern.h"
+
 #include <opencv2/imgproc.hpp>
 
 #include <cmath>
@@ -9,7 +11,10 @@
 namespace sb::vision {
 
 BallDetector::BallDetector(const VisionConfig& config, const Calibration& calibration)
-    : config_(config), calib_(calibration), scale_(calibration, config.ball.radius_m) {}
+    : config_(config),
+      calib_(calibration),
+      scale_(calibration, config.ball.radius_m),
+      ball_class_(config.colors.Require(kBallClass, "ball detector")) {}
 
 double BallDetector::RadiusPx(const cv::Point2d& px) const {
   return config_.ball.radius_m * scale_.PxPerM(px);
@@ -58,7 +63,7 @@ std::optional<int> BallDetector::Select(const BlobFinder& finder, const std::vec
   double best_score = 1e300;
   for (int id : ids) {
     const Blob& b = finder.blobs()[id];
-    if (b.color != ColorClass::kBall || !IsBallLike(b)) continue;
+    if (b.color != ball_class_ || !IsBallLike(b)) continue;
     const double r = RadiusPx(b.centroid);
     double score = std::abs(std::log(b.area / (kPi * r * r)));
     if (centre) score += 0.5 * cv::norm(b.centroid - *centre) / (0.5 * WindowSidePx(*centre));
@@ -174,9 +179,8 @@ BallDetection BallDetector::Detect(BlobFinder* finder, std::optional<cv::Point2d
   }
   if (!dynamic.empty()) {
     const int max_area = max_area_in(dynamic);
-    const std::vector<int> ids =
-        finder->Find(dynamic, config_.seed_step_fraction * RadiusPx(*centre),
-                     ClassBit(ColorClass::kBall), max_area);
+    const std::vector<int> ids = finder->Find(
+        dynamic, config_.seed_step_fraction * RadiusPx(*centre), ClassBit(ball_class_), max_area);
     if (const std::optional<int> best = Select(*finder, ids, centre)) {
       BallDetection d = Finish(*finder, *best);
       d.window = dynamic;
@@ -188,7 +192,7 @@ BallDetection BallDetector::Detect(BlobFinder* finder, std::optional<cv::Point2d
   const cv::Rect full({0, 0}, calib_.image_size());
   const int max_area = max_area_in(full);
   const double step = config_.seed_step_fraction * config_.ball.radius_m * scale_.min_px_per_m();
-  const std::vector<int> ids = finder->Find(full, step, ClassBit(ColorClass::kBall), max_area);
+  const std::vector<int> ids = finder->Find(full, step, ClassBit(ball_class_), max_area);
   BallDetection d;
   // A prediction with no window (far off the image) says nothing about which blob is
   // the ball; its distance would swamp every score.

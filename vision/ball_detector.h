@@ -49,6 +49,7 @@ class BallDetector {
   VisionConfig config_;
   Calibration calib_;
   ScaleMap scale_;
+  ColorClass ball_class_;  ///< id of the "ball" colour class
 };
 
 }  // namespace sb::vision

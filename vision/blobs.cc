@@ -45,7 +45,7 @@ std::vector<int> BlobFinder::Find(cv::Rect window, double step, unsigned class_m
         continue;
       }
       const ColorClass c = table_->Classify(row + 3 * x);
-      if (c == ColorClass::kNone || !(class_mask & ClassBit(c))) continue;
+      if (c == kNoClass || !(class_mask & ClassBit(c))) continue;
       const int b = lab[x] >= base_ ? static_cast<int>(lab[x] - base_) : Grow(x, y, c, max_area);
       if (std::find(hit.begin(), hit.end(), b) == hit.end()) hit.push_back(b);
     }

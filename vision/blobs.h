@@ -16,14 +16,14 @@ namespace sb::vision {
 
 /// One grown region with its moments.
 struct Blob {
-  ColorClass color = ColorClass::kNone;  ///< class of every pixel in it
-  int area = 0;                          ///< pixels
-  cv::Point2d centroid;                  ///< sub-pixel mean of the pixel centres
-  double var_major = 0;                  ///< largest eigenvalue of the covariance, px^2
-  double var_minor = 0;                  ///< smallest eigenvalue of the covariance, px^2
-  double major_angle = 0;                ///< direction of the major axis, rad (image frame)
-  cv::Rect bbox;                         ///< bounding box
-  bool capped = false;                   ///< growth stopped at the area cap (too big)
+  ColorClass color = kNoClass;  ///< class of every pixel in it
+  int area = 0;                 ///< pixels
+  cv::Point2d centroid;         ///< sub-pixel mean of the pixel centres
+  double var_major = 0;         ///< largest eigenvalue of the covariance, px^2
+  double var_minor = 0;         ///< smallest eigenvalue of the covariance, px^2
+  double major_angle = 0;       ///< direction of the major axis, rad (image frame)
+  cv::Rect bbox;                ///< bounding box
+  bool capped = false;          ///< growth stopped at the area cap (too big)
 };
 
 /// Bit of a ColorClass in a class mask.

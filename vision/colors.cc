@@ -6,74 +6,103 @@
 
 namespace sb::vision {
 
-const char* ColorClassName(ColorClass c) {
-  switch (c) {
-    case ColorClass::kNone:
-      return "none";
-    case ColorClass::kBall:
-      return "ball";
-    case ColorClass::kYellow:
-      return "yellow";
-    case ColorClass::kBlue:
-      return "blue";
-    case ColorClass::kRed:
-      return "red";
-    case ColorClass::kGreen:
-      return "green";
-    case ColorClass::kMagenta:
-      return "magenta";
-  }
-  return "?";
-}
-
 bool HsvRange::Contains(int h, int s, int v) const {
   const bool hue = h_min <= h_max ? (h >= h_min && h <= h_max) : (h >= h_min || h <= h_max);
   return hue && s >= s_min && s <= s_max && v >= v_min && v <= v_max;
 }
 
-const HsvRange& ColorClasses::at(ColorClass c) const {
-  switch (c) {
-    case ColorClass::kBall:
-      return ball;
-    case ColorClass::kYellow:
-      return yellow;
-    case ColorClass::kBlue:
-      return blue;
-    case ColorClass::kRed:
-      return red;
-    case ColorClass::kGreen:
-      return green;
-    case ColorClass::kMagenta:
-      return magenta;
-    case ColorClass::kNone:
-      break;
-  }
-  throw std::invalid_argument("ColorClasses::at: no range for class 'none'");
+std::vector<NamedColorClass> DefaultColorClasses() {
+  // Saturated classes start at s 150 and pale ones end at s 142, so saturation
+  // alone keeps red from pink, blue from sky_blue and green from light_green.
+  return {
+      {"ball", {{7, 20, 170, 255, 25, 255}}},         // orange (dark limb kept, white mixes not)
+      {"yellow", {{21, 40, 150, 255, 60, 255}}},      // yellow team shape
+      {"blue", {{100, 130, 150, 255, 60, 255}}},      // blue team shape
+      {"red", {{172, 4, 150, 255, 60, 255}}},         // hue wraps through 180
+      {"green", {{45, 80, 150, 255, 50, 255}}},       //
+      {"magenta", {{138, 165, 150, 255, 60, 255}}},   //
+      {"cyan", {{82, 98, 150, 255, 60, 255}}},        //
+      {"pink", {{156, 177, 55, 142, 80, 255}}},       // pale: hue of magenta-red, low saturation
+      {"sky_blue", {{94, 114, 55, 142, 80, 255}}},    // pale blue
+      {"light_green", {{45, 80, 55, 142, 80, 255}}},  // pale green
+  };
 }
 
-HsvRange& ColorClasses::at(ColorClass c) {
-  return const_cast<HsvRange&>(static_cast<const ColorClasses&>(*this).at(c));
+ColorClass ColorClasses::Find(std::string_view name) const {
+  for (size_t i = 0; i < classes.size(); ++i) {
+    if (classes[i].name == name) return static_cast<ColorClass>(i + 1);
+  }
+  return kNoClass;
+}
+
+ColorClass ColorClasses::Require(std::string_view name, const std::string& needed_by) const {
+  const ColorClass c = Find(name);
+  if (c != kNoClass) return c;
+  std::string known;
+  for (const NamedColorClass& k : classes) known += (known.empty() ? "" : ", ") + k.name;
+  throw std::invalid_argument(needed_by + ": no colour class '" + std::string(name) +
+                              "' (classes: " + known + ")");
+}
+
+const std::string& ColorClasses::Name(ColorClass c) const {
+  static const std::string kNone = "none";
+  if (c == kNoClass || c > classes.size()) return kNone;
+  return classes[c - 1u].name;
+}
+
+const NamedColorClass* ColorClasses::Get(std::string_view name) const {
+  const ColorClass c = Find(name);
+  return c == kNoClass ? nullptr : &classes[c - 1u];
+}
+
+void ColorClasses::Set(const std::string& name, std::vector<HsvRange> ranges) {
+  const ColorClass c = Find(name);
+  if (c != kNoClass) {
+    classes[c - 1u].ranges = std::move(ranges);
+  } else {
+    classes.push_back({name, std::move(ranges)});
+  }
 }
 
 void ColorClasses::Validate() const {
-  for (int i = 1; i < kNumColorClasses; ++i) {
-    const auto c = static_cast<ColorClass>(i);
-    const HsvRange& r = at(c);
-    const std::string name = std::string("colors.") + ColorClassName(c);
-    auto check = [&](int value, int hi, const char* field) {
-      if (value < 0 || value > hi) {
-        throw std::invalid_argument(name + "." + field + " = " + std::to_string(value) +
-                                    " is outside 0.." + std::to_string(hi));
-      }
-    };
-    check(r.h_min, 180, "h_min");
-    check(r.h_max, 180, "h_max");
-    check(r.s_min, 255, "s_min");
-    check(r.s_max, 255, "s_max");
-    check(r.v_min, 255, "v_min");
-    check(r.v_max, 255, "v_max");
-    if (r.s_min > r.s_max) throw std::invalid_argument(name + ": s_min > s_max");
-    if (r.v_min > r.v_max) throw std::invalid_argument(name + ": v_min > v_max");
+  if (classes.size() > static_cast<size_t>(kMaxColorClasses)) {
+    throw std::invalid_argument("colors: " + std::to_string(classes.size()) + " classes, at most " +
+                                std::to_string(kMaxColorClasses));
+  }
+  for (const char* need : {"ball", "yellow", "blue"}) {
+    if (Find(need) == kNoClass) {
+      throw std::invalid_argument(std::string("colors: class '") + need + "' is required");
+    }
+  }
+  for (size_t i = 0; i < classes.size(); ++i) {
+    const NamedColorClass& k = classes[i];
+    const std::string name = "colors." + k.name;
+    if (k.name.empty() || k.name == "none" ||
+        k.name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos) {
+      throw std::invalid_argument(name +
+                                  ": a class name is lowercase letters, digits and _ "
+                                  "(not 'none')");
+    }
+    for (size_t j = 0; j < i; ++j) {
+      if (classes[j].name == k.name) throw std::invalid_argument(name + ": defined twice");
+    }
+    if (k.ranges.empty()) throw std::invalid_argument(name + ": no HSV range");
+    for (const HsvRange& r : k.ranges) {
+      auto check = [&](int value, int hi, const char* field) {
+        if (value < 0 || value > hi) {
+          throw std::invalid_argument(name + "." + field + " = " + std::to_string(value) +
+                                      " is outside 0.." + std::to_string(hi));
+        }
+      };
+      check(r.h_min, 180, "h_min");
+      check(r.h_max, 180, "h_max");
+      check(r.s_min, 255, "s_min");
+      check(r.s_max, 255, "s_max");
+      check(r.v_min, 255, "v_min");
+      check(r.v_max, 255, "v_max");
+      if (r.s_min > r.s_max) throw std::invalid_argument(name + ": s_min > s_max");
+      if (r.v_min > r.v_max) throw std::invalid_argument(name + ": v_min > v_max");
+    }
   }
 }
 
@@ -107,10 +136,12 @@ ColorTable::ColorTable(const ColorClasses& classes) : classes_(classes), lut_(64
         int h = 0, s = 0, v = 0;
         BgrToHsv(qb * 4 + 2, qg * 4 + 2, qr * 4 + 2, &h, &s, &v);
         std::uint8_t label = 0;
-        for (int c = 1; c < kNumColorClasses; ++c) {
-          if (classes_.at(static_cast<ColorClass>(c)).Contains(h, s, v)) {
-            label = static_cast<std::uint8_t>(c);
-            break;
+        for (size_t c = 0; c < classes_.classes.size() && label == 0; ++c) {
+          for (const HsvRange& r : classes_.classes[c].ranges) {
+            if (r.Contains(h, s, v)) {
+              label = static_cast<std::uint8_t>(c + 1);
+              break;
+            }
           }
         }
         lut_[(qb << 12) | (qg << 6) | qr] = label;

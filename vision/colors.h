@@ -9,30 +9,22 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "common/types.h"
 
 namespace sb::vision {
 
-/// What a pixel can be.
-enum class ColorClass : std::uint8_t { kNone = 0, kBall, kYellow, kBlue, kRed, kGreen, kMagenta };
+/// What a pixel can be: 0 for none, else 1 + the index of its class in
+/// ColorClasses::classes (at most kMaxColorClasses, so a class mask fits 32 bits).
+using ColorClass = std::uint8_t;
 
-/// Number of ColorClass values, kNone included.
-inline constexpr int kNumColorClasses = 7;
+/// The class of pixels no class claims.
+inline constexpr ColorClass kNoClass = 0;
 
-/// Lowercase name: "none", "ball", "yellow", "blue", "red", "green", "magenta".
-const char* ColorClassName(ColorClass c);
-
-/// The team patch colour of a team.
-constexpr ColorClass TeamColorClass(TeamColor t) {
-  return t == TeamColor::kYellow ? ColorClass::kYellow : ColorClass::kBlue;
-}
-
-/// The ID patch colour of robot id 0, 1, 2 (red, green, magenta).
-constexpr ColorClass IdColorClass(int id) {
-  return id == 0 ? ColorClass::kRed : id == 1 ? ColorClass::kGreen : ColorClass::kMagenta;
-}
+/// Most classes one table holds (class ids 1..31).
+inline constexpr int kMaxColorClasses = 31;
 
 /// An HSV box; the hue interval wraps through 180 when h_min > h_max.
 struct HsvRange {
@@ -48,21 +40,38 @@ struct HsvRange {
   bool operator==(const HsvRange&) const = default;
 };
 
-/// Thresholds of every class; defaults match DESIGN.md's palette (ball orange
-/// RGB 255,120,0 -> h 14; yellow 255,230,0 -> 27; blue 0,60,255 -> 113;
-/// red 230,0,0 -> 0; green 0,200,0 -> 60; magenta 230,0,230 -> 150).
-struct ColorClasses {
-  HsvRange ball{7, 20, 170, 255, 25, 255};        ///< orange ball (dark limb kept, white mixes not)
-  HsvRange yellow{21, 40, 150, 255, 60, 255};     ///< yellow team patch
-  HsvRange blue{100, 130, 150, 255, 60, 255};     ///< blue team patch
-  HsvRange red{172, 4, 150, 255, 60, 255};        ///< id 0 patch (hue wraps)
-  HsvRange green{45, 80, 150, 255, 50, 255};      ///< id 1 patch
-  HsvRange magenta{138, 165, 150, 255, 60, 255};  ///< id 2 patch
+/// One named class: a pixel belongs when its HSV lies in any of the ranges.
+struct NamedColorClass {
+  std::string name;              ///< e.g. "ball", "yellow", "cyan"
+  std::vector<HsvRange> ranges;  ///< union of HSV boxes (at least one)
+  /// Exact equality.
+  bool operator==(const NamedColorClass&) const = default;
+};
 
-  /// The range of class c (c != kNone).
-  const HsvRange& at(ColorClass c) const;
-  /// Mutable range of class c (c != kNone).
-  HsvRange& at(ColorClass c);
+/// The built-in classes, tuned to the renderer's default palette (DESIGN.md):
+/// ball orange RGB 255,120,0 -> h 14; yellow 255,230,0 -> 27; blue 0,60,255 -> 113;
+/// red 230,0,0 -> 0; green 0,200,0 -> 60; magenta 230,0,230 -> 150; cyan 0,220,220
+/// -> 90; and three pale colours told apart from their saturated hues by
+/// saturation, which vignetting, flicker and blur into the black top all keep:
+/// pink 255,150,200 (h 166, s 105), sky_blue 120,200,255 (h 102, s 135),
+/// light_green 140,255,140 (h 60, s 115).
+std::vector<NamedColorClass> DefaultColorClasses();
+
+/// Thresholds of every class, by name. "ball", "yellow" and "blue" must exist;
+/// patterns name the rest. Earlier classes win where ranges overlap.
+struct ColorClasses {
+  std::vector<NamedColorClass> classes = DefaultColorClasses();  ///< id = index + 1
+
+  /// Id of the class `name`, or kNoClass.
+  ColorClass Find(std::string_view name) const;
+  /// Id of the class `name`; std::invalid_argument naming `needed_by` when absent.
+  ColorClass Require(std::string_view name, const std::string& needed_by) const;
+  /// Name of class `c` ("none" for kNoClass).
+  const std::string& Name(ColorClass c) const;
+  /// The class `name`, or null.
+  const NamedColorClass* Get(std::string_view name) const;
+  /// Replaces the ranges of `name`, appending the class when new.
+  void Set(const std::string& name, std::vector<HsvRange> ranges);
   /// Throws std::invalid_argument naming the class and field out of range.
   void Validate() const;
   /// Exact equality.
@@ -75,7 +84,7 @@ void BgrToHsv(int b, int g, int r, int* h, int* s, int* v);
 /// 64^3 lookup table on BGR quantised to 6 bits per channel; built once.
 class ColorTable {
  public:
-  /// Builds the table (classes tried in enum order; the first match wins).
+  /// Builds the table (classes tried in order; the first match wins).
   explicit ColorTable(const ColorClasses& classes);
 
   /// Class of one BGR pixel (pointer to 3 bytes, B first).

@@ -6,6 +6,7 @@
 #include <array>
 
 #include "common/field.h"
+#include "common/pattern.h"
 #include "common/types.h"
 #include "vision/colors.h"
 
@@ -13,28 +14,29 @@ namespace sb::vision {
 
 /// Constant vision parameters (defaults match DESIGN.md and the paper).
 struct VisionConfig {
-  ColorClasses colors;               ///< colour thresholds
-  RobotParams robot;                 ///< robot size: its top is at robot.size_m
+  ColorClasses colors;  ///< colour thresholds, by class name
+  /// Robot-top patterns of the yellow and blue team (index TeamColor): sizes, team
+  /// shape and ID shapes; a robot's top is at its pattern's robot_height_m.
+  std::array<RobotPattern, 2> patterns{};
   BallParams ball;                   ///< ball radius: its centre is at ball.radius_m
   double ball_vmax_mps = 4.0;        ///< v_max of eq. (3)
   double period_s = 0.035;           ///< T of eq. (3)
   double exposure_s = 0.01;          ///< longest exposure: motion blur the shape test allows
   double robot_vmax_mps = 1.5;       ///< robot top speed plus margin (robot windows)
-  double patch_offset_m = 0.0175;    ///< team / ID patch centres behind / ahead of the centre
-  double patch_size_m = 0.03;        ///< side of the square patches
-  double pair_tolerance_m = 0.008;   ///< |team-ID distance - 2 offset| accepted
+  double pair_tolerance_m = 0.008;   ///< |measured - pattern distance| accepted between shapes
   double seed_step_fraction = 0.25;  ///< seed grid step = fraction * r_ball (paper: r_ball/4)
-  double patch_seed_fraction = 0.5;  ///< robot seed grid step = fraction * patch side
+  double patch_seed_fraction = 0.5;  ///< robot seed grid step = fraction * smallest shape side
   double ball_min_area = 0.3;        ///< smallest accepted area, fraction of pi r^2 (occlusion)
   double ball_max_area = 1.8;        ///< largest accepted area, fraction of the blurred disc
   double ball_min_axis = 0.25;       ///< smallest minor-axis std, fraction of r (disc: 0.5)
   double ball_edge_offset_px = 0.2;  ///< boundary pixel centres sit at r + this (threshold
                                      ///< dependent; the arc fit of a partly hidden ball uses it)
   double ball_occluded_area = 0.85;  ///< below this fraction of the usual area: arc fit
-  double patch_min_area = 0.35;      ///< smallest patch area, fraction of the nominal one
-  double patch_max_area = 2.2;       ///< largest patch area, fraction of the nominal one
+  double patch_min_area = 0.35;      ///< smallest shape area, fraction of the nominal one
+  double patch_max_area = 2.2;       ///< largest shape area, fraction of the nominal one
   bool use_windows = true;           ///< false: every frame is a full-frame search
-  /// Throws std::invalid_argument naming the bad field.
+  /// Throws std::invalid_argument naming the bad field (a pattern naming a colour
+  /// class `colors` lacks, a pattern whose ball is not `ball`, ...).
   void Validate() const;
 };
 
@@ -53,8 +55,8 @@ struct BallDetection {
 struct RobotDetection {
   bool found = false;     ///< false: patches not found / not paired
   RobotId id;             ///< team and id (from the colours)
-  cv::Point2d px;         ///< midpoint of the two patch centroids
-  Pose2 pose;             ///< centre of the robot top and heading team -> ID patch
+  cv::Point2d px;         ///< image point of the robot centre (at its top's height)
+  Pose2 pose;             ///< robot centre and heading, fitted to the pattern's shapes
   cv::Rect window;        ///< dynamic window searched (empty: none, came from the full frame)
   bool fallback = false;  ///< found by the full-frame search
 };

@@ -17,12 +17,9 @@ void VisionConfig::Validate() const {
     }
   };
   positive(ball.radius_m, "ball.radius_m");
-  positive(robot.size_m, "robot.size_m");
   positive(ball_vmax_mps, "ball_vmax_mps");
   positive(period_s, "period_s");
   positive(robot_vmax_mps, "robot_vmax_mps");
-  positive(patch_offset_m, "patch_offset_m");
-  positive(patch_size_m, "patch_size_m");
   positive(pair_tolerance_m, "pair_tolerance_m");
   positive(seed_step_fraction, "seed_step_fraction");
   positive(patch_seed_fraction, "patch_seed_fraction");
@@ -36,6 +33,21 @@ void VisionConfig::Validate() const {
   }
   if (!(ball_min_area >= 0) || !(ball_min_axis >= 0) || !(patch_min_area >= 0)) {
     throw std::invalid_argument("vision: minimum area/axis fractions must be >= 0");
+  }
+  for (const TeamColor t : {TeamColor::kYellow, TeamColor::kBlue}) {
+    const RobotPattern& p = patterns[static_cast<size_t>(t)];
+    const std::string field = std::string("vision.patterns.") + TeamName(t);
+    try {
+      p.Validate(pair_tolerance_m);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(field + "." + e.what());
+    }
+    for (const std::string& c : IdColors(p)) colors.Require(c, field + " (pattern " + p.name + ")");
+    if (std::abs(p.ball_diameter_m - 2 * ball.radius_m) > 1e-9) {
+      throw std::invalid_argument(field + ".ball_diameter_m: " + std::to_string(p.ball_diameter_m) +
+                                  " differs from the ball searched for (" +
+                                  std::to_string(2 * ball.radius_m) + ")");
+    }
   }
 }
 
@@ -94,7 +106,7 @@ std::optional<std::vector<cv::Rect>> VisionPipeline::PlannedWindows(
   std::vector<cv::Rect> out{ball_.WindowAt(*centre)};
   for (const RobotDetection& r : last_robots_) {
     if (!r.found) return std::nullopt;
-    out.push_back(robots_.WindowAt(r.pose));
+    out.push_back(robots_.WindowAt(r.pose, r.id.team));
   }
   return out;
 }
@@ -155,7 +167,7 @@ void VisionPipeline::DrawOverlay(cv::Mat& bgr, const Detections& d) const {
     if (!r.window.empty()) cv::rectangle(bgr, r.window, grey, 1);
     if (!r.found) continue;
     const double len = 0.05;
-    const double top = config_.robot.size_m;
+    const double top = config_.patterns[static_cast<size_t>(r.id.team)].robot_height_m;
     const cv::Point2d tip = calib_.WorldToImage(
         {r.pose.x + len * std::cos(r.pose.theta), r.pose.y + len * std::sin(r.pose.theta), top});
     const cv::Scalar c = TeamBgr(r.id.team);

@@ -2,45 +2,79 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <limits>
 
 #include "common/angle.h"
 
 namespace sb::vision {
 namespace {
 
-constexpr unsigned kPatchMask = ClassBit(ColorClass::kYellow) | ClassBit(ColorClass::kBlue) |
-                                ClassBit(ColorClass::kRed) | ClassBit(ColorClass::kGreen) |
-                                ClassBit(ColorClass::kMagenta);
-
-bool IsTeam(ColorClass c) { return c == ColorClass::kYellow || c == ColorClass::kBlue; }
-
-int IdOf(ColorClass c) {
-  switch (c) {
-    case ColorClass::kRed:
-      return 0;
-    case ColorClass::kGreen:
-      return 1;
-    case ColorClass::kMagenta:
-      return 2;
-    default:
-      return -1;
-  }
+// Side of the square with the shape's area; a square's own side exactly, so the
+// default pattern's limits are the same numbers as its patch side.
+double SideOf(const PatternShape& s) {
+  if (s.kind == ShapeKind::kRect && s.length_m == s.width_m) return s.length_m;
+  return std::sqrt(s.Area());
 }
 
 }  // namespace
 
-RobotDetector::RobotDetector(const VisionConfig& config, const Calibration& calibration)
-    : config_(config),
-      calib_(calibration),
-      scale_(calibration, config.robot.size_m),
-      top_m_(config.robot.size_m) {}
+struct RobotDetector::Candidate {
+  double err;
+  int team;                // TeamColor index
+  int id;                  // robot id
+  std::vector<int> blobs;  // team blob first, then one per ID shape
+  Pose2 pose;
+};
 
-cv::Rect RobotDetector::WindowAt(const Pose2& last) const {
-  const cv::Point2d c = calib_.WorldToImage({last.x, last.y, top_m_});
-  const double s = scale_.PxPerM(c);
-  const double half = (0.5 * std::sqrt(2.0) * config_.robot.size_m +
-                       config_.robot_vmax_mps * config_.period_s + 0.01) *
-                      s;
+RobotDetector::RobotDetector(const VisionConfig& config, const Calibration& calibration)
+    : config_(config), calib_(calibration) {
+  min_minor_m_ = std::numeric_limits<double>::infinity();
+  for (const TeamColor tc : {TeamColor::kYellow, TeamColor::kBlue}) {
+    const RobotPattern& p = config.patterns[static_cast<size_t>(tc)];
+    const std::string who = std::string("pattern ") + p.name + " (" + TeamName(tc) + ")";
+    Team t{tc,
+           p.robot_height_m,
+           p.robot_size_m,
+           config.colors.Require(TeamName(tc), who),
+           {},
+           {},
+           {},
+           0,
+           0,
+           ScaleMap(calibration, p.robot_height_m)};
+    t.team = {t.team_class, p.team.offset};
+    const auto limit = [&](ColorClass c, const PatternShape& s) {
+      Limits& l = t.limits[c];
+      const double side = SideOf(s);
+      l.min_side_m = l.used ? std::min(l.min_side_m, side) : side;
+      l.max_side_m = l.used ? std::max(l.max_side_m, side) : side;
+      l.min_minor_m = l.used ? std::min(l.min_minor_m, s.MinorExtent()) : s.MinorExtent();
+      l.used = true;
+      t.mask |= ClassBit(c);
+      min_minor_m_ = std::min(min_minor_m_, s.MinorExtent());
+    };
+    limit(t.team_class, p.team);
+    for (int id = 0; id < kRobotsPerTeam; ++id) {
+      for (const PatternShape& s : p.ids[static_cast<size_t>(id)]) {
+        const ColorClass c = config.colors.Require(s.color, who);
+        t.ids[static_cast<size_t>(id)].push_back({c, s.offset});
+        limit(c, s);
+        t.reach_m = std::max(t.reach_m, Norm(s.offset - p.team.offset));
+      }
+    }
+    t.reach_m += config.pair_tolerance_m;
+    mask_ |= t.mask;
+    teams_.push_back(std::move(t));
+  }
+}
+
+cv::Rect RobotDetector::WindowAt(const Pose2& last, TeamColor team) const {
+  const Team& t = teams_[static_cast<size_t>(team)];
+  const cv::Point2d c = calib_.WorldToImage({last.x, last.y, t.top_m});
+  const double s = t.scale.PxPerM(c);
+  const double half =
+      (0.5 * std::sqrt(2.0) * t.size_m + config_.robot_vmax_mps * config_.period_s + 0.01) * s;
   // Clamped in floating point before the cast (a far-off pose would overflow int).
   const cv::Size size = calib_.image_size();
   const double x0 = std::floor(c.x - half), y0 = std::floor(c.y - half);
@@ -49,68 +83,133 @@ cv::Rect RobotDetector::WindowAt(const Pose2& last) const {
   const auto clamp = [](double v, int hi) {
     return static_cast<int>(std::clamp(v, 0.0, 1.0 * hi));
   };
-  const int l = clamp(x0, size.width), t = clamp(y0, size.height);
-  return cv::Rect(l, t, clamp(x1, size.width) - l, clamp(y1, size.height) - t);
+  const int l = clamp(x0, size.width), tp = clamp(y0, size.height);
+  return cv::Rect(l, tp, clamp(x1, size.width) - l, clamp(y1, size.height) - tp);
 }
 
-bool RobotDetector::IsPatchLike(const Blob& b) const {
+bool RobotDetector::ShapeLike(const Team& t, const Blob& b) const {
   if (b.capped) return false;
-  const double side = config_.patch_size_m * scale_.PxPerM(b.centroid);
-  const double nominal = side * side;
-  if (b.area < config_.patch_min_area * nominal || b.area > config_.patch_max_area * nominal) {
+  const Limits& l = t.limits[b.color];
+  if (!l.used) return false;
+  const double s = t.scale.PxPerM(b.centroid);
+  // Limits hold the sides of squares of the shapes' areas (smallest, largest).
+  const double lo = l.min_side_m * s, hi = l.max_side_m * s;
+  if (b.area < config_.patch_min_area * (lo * lo) || b.area > config_.patch_max_area * (hi * hi)) {
     return false;
   }
-  // A square has axis variance side^2/12; reject thin slivers (lines, edges).
-  return std::sqrt(b.var_minor) > 0.15 * side;
+  // A square has axis variance side^2/12, a disc d^2/16; reject thin slivers (lines, edges).
+  return std::sqrt(b.var_minor) > 0.15 * (l.min_minor_m * s);
 }
 
-int RobotDetector::Pair(const BlobFinder& finder, const std::vector<int>& ids,
-                        std::vector<bool>* used,
-                        std::array<RobotDetection, kNumRobots>* out) const {
+int RobotDetector::Fit(const BlobFinder& finder, const std::vector<int>& ids,
+                       std::vector<bool>* used, std::array<RobotDetection, kNumRobots>* out) const {
   used->resize(finder.blobs().size(), false);
-  struct Patch {
+  struct Seen {
     int blob;
     Vec2 w;
   };
-  std::vector<Patch> teams, marks;
-  for (int id : ids) {
-    const Blob& b = finder.blobs()[id];
-    if ((*used)[id] || !IsPatchLike(b)) continue;
-    const Vec2 w = calib_.ImageToWorld(b.centroid, top_m_);
-    (IsTeam(b.color) ? teams : marks).push_back({id, w});
-  }
-  struct Candidate {
-    double err;
-    int t, m;
-  };
   std::vector<Candidate> cands;
-  const double want = 2.0 * config_.patch_offset_m;
-  for (int t = 0; t < static_cast<int>(teams.size()); ++t) {
-    for (int m = 0; m < static_cast<int>(marks.size()); ++m) {
-      const double err = std::abs(Norm(marks[m].w - teams[t].w) - want);
-      if (err <= config_.pair_tolerance_m) cands.push_back({err, t, m});
+  const double tol = config_.pair_tolerance_m;
+  for (const Team& t : teams_) {
+    std::vector<Seen> anchors, marks;
+    for (int id : ids) {
+      const Blob& b = finder.blobs()[id];
+      if ((*used)[id] || !(t.mask & ClassBit(b.color)) || !ShapeLike(t, b)) continue;
+      const Vec2 w = calib_.ImageToWorld(b.centroid, t.top_m);
+      (b.color == t.team_class ? anchors : marks).push_back({id, w});
+    }
+    for (const Seen& a : anchors) {
+      for (int rid = 0; rid < kRobotsPerTeam; ++rid) {
+        if ((*out)[RobotIndex({t.color, rid})].found) continue;
+        const std::vector<Shape>& shapes = t.ids[static_cast<size_t>(rid)];
+        // Model points (team shape first) and, per ID shape, the marks at its distance.
+        std::vector<Vec2> model{t.team.offset};
+        std::vector<std::vector<int>> options(shapes.size());
+        bool possible = true;
+        for (size_t k = 0; k < shapes.size() && possible; ++k) {
+          model.push_back(shapes[k].offset);
+          const double want = Norm(shapes[k].offset - t.team.offset);
+          for (int m = 0; m < static_cast<int>(marks.size()); ++m) {
+            if (finder.blobs()[marks[m].blob].color != shapes[k].color) continue;
+            if (std::abs(Norm(marks[m].w - a.w) - want) <= tol) options[k].push_back(m);
+          }
+          possible = !options[k].empty();
+        }
+        if (!possible) continue;
+        std::vector<int> pick(shapes.size());
+        std::vector<Vec2> obs(model.size());
+        obs[0] = a.w;
+        const std::function<void(size_t)> assign = [&](size_t k) {
+          if (k == shapes.size()) {
+            // Error: the worst mismatch of any distance between two shape centres.
+            double err = 0;
+            for (size_t i = 0; i < obs.size(); ++i) {
+              for (size_t j = i + 1; j < obs.size(); ++j) {
+                err = std::max(err, std::abs(Norm(obs[j] - obs[i]) - Norm(model[j] - model[i])));
+              }
+            }
+            if (err > tol) return;
+            // Rigid fit: world = R model + c, least squares. Two points: the exact
+            // direction between them (no rounding from the cross/dot sums).
+            const double n = static_cast<double>(obs.size());
+            Vec2 om{0, 0}, mm{0, 0};
+            for (size_t i = 0; i < obs.size(); ++i) {
+              om = om + obs[i];
+              mm = mm + model[i];
+            }
+            om = (1.0 / n) * om;
+            mm = (1.0 / n) * mm;
+            if (obs.size() == 2) {
+              om = 0.5 * (obs[0] + obs[1]);
+              mm = 0.5 * (model[0] + model[1]);
+            }
+            double theta;
+            if (obs.size() == 2) {
+              const Vec2 d = obs[1] - obs[0], e = model[1] - model[0];
+              theta = std::atan2(d.y, d.x) - std::atan2(e.y, e.x);
+            } else {
+              double sc = 0, sd = 0;
+              for (size_t i = 0; i < obs.size(); ++i) {
+                const Vec2 p = model[i] - mm, q = obs[i] - om;
+                sd += p.x * q.x + p.y * q.y;
+                sc += p.x * q.y - p.y * q.x;
+              }
+              theta = std::atan2(sc, sd);
+            }
+            const double c = std::cos(theta), s = std::sin(theta);
+            const Vec2 centre{om.x - (c * mm.x - s * mm.y), om.y - (s * mm.x + c * mm.y)};
+            Candidate cand{err, static_cast<int>(t.color), rid, {a.blob}, {}};
+            for (const int m : pick) cand.blobs.push_back(marks[m].blob);
+            cand.pose = {centre.x, centre.y, WrapAngle(theta)};
+            cands.push_back(std::move(cand));
+            return;
+          }
+          for (const int m : options[k]) {
+            if (std::find(pick.begin(), pick.begin() + static_cast<long>(k), m) !=
+                pick.begin() + static_cast<long>(k)) {
+              continue;
+            }
+            pick[k] = m;
+            obs[k + 1] = marks[m].w;
+            assign(k + 1);
+          }
+        };
+        assign(0);
+      }
     }
   }
   std::stable_sort(cands.begin(), cands.end(),
                    [](const Candidate& a, const Candidate& b) { return a.err < b.err; });
-  std::vector<bool> used_t(teams.size(), false), used_m(marks.size(), false);
   int added = 0;
   for (const Candidate& c : cands) {
-    if (used_t[c.t] || used_m[c.m]) continue;
-    const Blob& tb = finder.blobs()[teams[c.t].blob];
-    const Blob& mb = finder.blobs()[marks[c.m].blob];
-    const RobotId rid{tb.color == ColorClass::kYellow ? TeamColor::kYellow : TeamColor::kBlue,
-                      IdOf(mb.color)};
-    RobotDetection& d = (*out)[RobotIndex(rid)];
+    RobotDetection& d = (*out)[RobotIndex({static_cast<TeamColor>(c.team), c.id})];
     if (d.found) continue;
-    used_t[c.t] = used_m[c.m] = true;
-    (*used)[teams[c.t].blob] = (*used)[marks[c.m].blob] = true;
+    if (std::any_of(c.blobs.begin(), c.blobs.end(), [&](int b) { return (*used)[b]; })) continue;
+    for (const int b : c.blobs) (*used)[b] = true;
     d.found = true;
-    d.id = rid;
-    d.px = 0.5 * (tb.centroid + mb.centroid);
-    const Vec2 a = teams[c.t].w, b = marks[c.m].w;
-    // Centre of the top = midpoint of the patches; heading = team -> ID patch.
-    d.pose = {0.5 * (a.x + b.x), 0.5 * (a.y + b.y), WrapAngle(std::atan2(b.y - a.y, b.x - a.x))};
+    d.id = {static_cast<TeamColor>(c.team), c.id};
+    d.pose = c.pose;
+    d.px = calib_.WorldToImage({c.pose.x, c.pose.y, teams_[static_cast<size_t>(c.team)].top_m});
     ++added;
   }
   return added;
@@ -120,11 +219,22 @@ std::array<RobotDetection, kNumRobots> RobotDetector::Detect(
     BlobFinder* finder, const std::array<RobotDetection, kNumRobots>& last) const {
   std::array<RobotDetection, kNumRobots> out;
   for (int i = 0; i < kNumRobots; ++i) out[i].id = RobotAt(i);
-  const double patch_step_full =
-      config_.patch_seed_fraction * config_.patch_size_m * scale_.min_px_per_m();
-  // Growing stops at four times the largest patch the search area can show.
+  // Scales at both patterns' heights: the larger (nearer the camera) bounds blob sizes,
+  // the smaller spaces the seeds.
+  double max_side_m = 0;
+  for (const Team& t : teams_) {
+    for (const Limits& l : t.limits) {
+      if (l.used) max_side_m = std::max(max_side_m, l.max_side_m);
+    }
+  }
+  double min_scale = std::numeric_limits<double>::infinity();
+  for (const Team& t : teams_) min_scale = std::min(min_scale, t.scale.min_px_per_m());
+  const double patch_step_full = config_.patch_seed_fraction * min_minor_m_ * min_scale;
+  // Growing stops at four times the largest shape the search area can show.
   const auto max_area_in = [&](const cv::Rect& area) {
-    const double side = config_.patch_size_m * scale_.MaxPxPerM(area);
+    double s = 0;
+    for (const Team& t : teams_) s = std::max(s, t.scale.MaxPxPerM(area));
+    const double side = max_side_m * s;
     return static_cast<int>(std::min(4.0 * config_.patch_max_area * side * side + 400.0, 1e9));
   };
   std::vector<int> ids;
@@ -133,16 +243,17 @@ std::array<RobotDetection, kNumRobots> RobotDetector::Detect(
   if (config_.use_windows) {
     for (int i = 0; i < kNumRobots; ++i) {
       if (!last[i].found) continue;
-      windows[i] = WindowAt(last[i].pose);
+      const Team& t = teams_[static_cast<size_t>(RobotAt(i).team)];
+      windows[i] = WindowAt(last[i].pose, t.color);
       if (windows[i].empty()) continue;
       const int max_area = max_area_in(windows[i]);
-      const double step = config_.patch_seed_fraction * config_.patch_size_m *
-                          scale_.PxPerM(0.5 * (windows[i].tl() + windows[i].br()));
-      for (int b : finder->Find(windows[i], step, kPatchMask, max_area)) {
+      const double step = config_.patch_seed_fraction * min_minor_m_ *
+                          t.scale.PxPerM(0.5 * (windows[i].tl() + windows[i].br()));
+      for (int b : finder->Find(windows[i], step, mask_, max_area)) {
         if (std::find(ids.begin(), ids.end(), b) == ids.end()) ids.push_back(b);
       }
     }
-    Pair(*finder, ids, &used, &out);
+    Fit(*finder, ids, &used, &out);
   }
   const bool missing =
       std::any_of(out.begin(), out.end(), [](const RobotDetection& d) { return !d.found; });
@@ -150,13 +261,13 @@ std::array<RobotDetection, kNumRobots> RobotDetector::Detect(
     std::array<bool, kNumRobots> before{};
     for (int i = 0; i < kNumRobots; ++i) before[i] = out[i].found;
     const cv::Rect full({0, 0}, calib_.image_size());
-    finder->Find(full, patch_step_full, kPatchMask, max_area_in(full));
+    finder->Find(full, patch_step_full, mask_, max_area_in(full));
     std::vector<int> all;
     for (int b = 0; b < static_cast<int>(finder->blobs().size()); ++b) {
-      if (kPatchMask & ClassBit(finder->blobs()[b].color)) all.push_back(b);
+      if (mask_ & ClassBit(finder->blobs()[b].color)) all.push_back(b);
     }
-    // Patches of robots found in their windows stay theirs.
-    Pair(*finder, all, &used, &out);
+    // Shapes of robots found in their windows stay theirs.
+    Fit(*finder, all, &used, &out);
     for (int i = 0; i < kNumRobots; ++i) out[i].fallback = out[i].found && !before[i];
   }
   for (int i = 0; i < kNumRobots; ++i) out[i].window = windows[i];

@@ -200,10 +200,61 @@ void CameraConfig::Validate() const {
         "must be positive");
   Check(Finite(robot.size_m) && robot.size_m > 0, "robot.size_m", "must be positive");
   Check(Finite(ball.radius_m) && ball.radius_m > 0, "ball.radius_m", "must be positive");
-  Check(Finite(patch_size_m) && patch_size_m > 0, "patch_size_m", "must be positive");
-  Check(Finite(patch_offset_m) && patch_offset_m >= 0.5 * patch_size_m &&
-            patch_offset_m + 0.5 * patch_size_m <= 0.5 * robot.size_m,
-        "patch_offset_m", "patches must not overlap and must fit on the robot top");
+  for (size_t i = 0; i < palette.classes.size(); ++i) {
+    const std::string& n = palette.classes[i].name;
+    Check(!n.empty() &&
+              n.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") == std::string::npos,
+          "palette.classes", "a class name is lowercase letters, digits and _");
+    for (size_t j = 0; j < i; ++j) {
+      Check(palette.classes[j].name != n, "palette.classes." + n, "given twice");
+    }
+  }
+  Check(palette.Find(kBallClass) != nullptr, "palette.ball", "missing");
+  Check(patterns[0].robot_height_m == patterns[1].robot_height_m, "patterns.blue.robot.height_m",
+        "the renderer draws both teams' robots at one height (the yellow pattern's)");
+  for (const TeamColor t : {TeamColor::kYellow, TeamColor::kBlue}) {
+    const RobotPattern& p = patterns[static_cast<size_t>(t)];
+    const std::string field = std::string("patterns.") + TeamName(t);
+    try {
+      p.Validate();
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("camera config: " + field + "." + e.what());
+    }
+    Check(std::abs(p.robot_size_m - robot.size_m) <= 1e-9, field + ".robot.size_m",
+          "pattern " + p.name + " is for " + std::to_string(p.robot_size_m * 1000) +
+              " mm robots, the simulated ones are " + std::to_string(robot.size_m * 1000) + " mm");
+    Check(std::abs(p.ball_diameter_m - 2 * ball.radius_m) <= 1e-9, field + ".ball_diameter_m",
+          "pattern " + p.name + " is for a " + std::to_string(p.ball_diameter_m * 1000) +
+              " mm ball, the simulated one is " + std::to_string(2000 * ball.radius_m) + " mm");
+    Check(palette.Find(TeamName(t)) != nullptr, "palette." + std::string(TeamName(t)), "missing");
+    for (const std::string& c : IdColors(p)) {
+      Check(palette.Find(c) != nullptr, field,
+            "pattern " + p.name + " paints colour '" + c + "' that the palette lacks");
+    }
+  }
+}
+
+std::vector<ClassColor> DefaultClassColors() {
+  // BGR; the comments give RGB.
+  return {
+      {"ball", {0, 120, 255}},           // orange 255,120,0
+      {"yellow", {0, 230, 255}},         // 255,230,0
+      {"blue", {255, 60, 0}},            // 0,60,255
+      {"red", {0, 0, 230}},              // 230,0,0
+      {"green", {0, 200, 0}},            // 0,200,0
+      {"magenta", {230, 0, 230}},        // 230,0,230
+      {"cyan", {220, 220, 0}},           // 0,220,220
+      {"pink", {200, 150, 255}},         // 255,150,200
+      {"sky_blue", {255, 200, 130}},     // 130,200,255
+      {"light_green", {140, 255, 140}},  // 140,255,140
+  };
+}
+
+const cv::Vec3b* Palette::Find(const std::string& name) const {
+  for (const ClassColor& c : classes) {
+    if (c.name == name) return &c.bgr;
+  }
+  return nullptr;
 }
 
 cv::Point2d ProjectPoint(const CameraModel& model, const Vec3& world) {

@@ -3,12 +3,15 @@
 // helpers that need no renderer: built with or without OSMesa, so configs can be
 // read, validated and recorded by a build without the camera.
 
+#include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <opencv2/core.hpp>
 
 #include "common/field.h"
+#include "common/pattern.h"
 #include "common/tile_mask.h"
 #include "common/types.h"
 
@@ -42,6 +45,19 @@ struct Imperfections {
   int max_blur_samples = 16;       ///< cap on time samples per pixel for motion blur
 };
 
+/// A colour class's painted colour.
+struct ClassColor {
+  std::string name;  ///< colour-class name, as patterns and the vision's classes use it
+  cv::Vec3b bgr;     ///< painted colour, BGR
+  /// Exact equality.
+  bool operator==(const ClassColor&) const = default;
+};
+
+/// The painted colours of the default classes (DESIGN.md): ball orange, the team
+/// colours, the ID colours red, green, magenta, and cyan, pink, sky_blue,
+/// light_green for other patterns.
+std::vector<ClassColor> DefaultClassColors();
+
 /// Colours, BGR (OpenCV order). Defaults from DESIGN.md.
 struct Palette {
   cv::Vec3b field{0, 0, 0};           ///< pitch floor (black)
@@ -49,25 +65,29 @@ struct Palette {
   cv::Vec3b wall{45, 45, 45};         ///< wall and goal sides
   cv::Vec3b wall_top{200, 200, 200};  ///< top edge of the walls
   cv::Vec3b surround{90, 90, 90};     ///< floor outside the walls
-  cv::Vec3b ball{0, 120, 255};        ///< orange, RGB 255,120,0
-  cv::Vec3b yellow{0, 230, 255};      ///< yellow team patch, RGB 255,230,0
-  cv::Vec3b blue{255, 60, 0};         ///< blue team patch, RGB 0,60,255
-  cv::Vec3b id[3] = {{0, 0, 230}, {0, 200, 0}, {230, 0, 230}};  ///< id 0 red, 1 green, 2 magenta
-  cv::Vec3b robot_top{0, 0, 0};                                 ///< top of the robot (black)
-  cv::Vec3b robot_side{60, 60, 60};                             ///< sides of the robot body
+  cv::Vec3b robot_top{0, 0, 0};       ///< top of the robot (black)
+  cv::Vec3b robot_side{60, 60, 60};   ///< sides of the robot body
+  /// Painted colour of each colour class ("ball" paints the ball, "yellow" and
+  /// "blue" the team shapes, the rest ID shapes).
+  std::vector<ClassColor> classes = DefaultClassColors();
+  /// The colour of class `name`, or null.
+  const cv::Vec3b* Find(const std::string& name) const;
 };
 
 /// Everything constant about one camera.
 struct CameraConfig {
-  CameraModel model;               ///< optics and pose
-  Imperfections imperfections;     ///< noise, vignetting, flicker, blur, drops
-  Palette palette;                 ///< colours
-  FieldGeometry field;             ///< pitch to draw
-  RobotParams robot;               ///< robot size
-  BallParams ball;                 ///< ball radius
-  double patch_size_m = 0.030;     ///< side of the team and id patches
-  double patch_offset_m = 0.0175;  ///< patch centres behind / ahead of the robot centre
-  /// Throws std::invalid_argument naming the first bad field (e.g. "model.fov_y_deg").
+  CameraModel model;            ///< optics and pose
+  Imperfections imperfections;  ///< noise, vignetting, flicker, blur, drops
+  Palette palette;              ///< colours
+  FieldGeometry field;          ///< pitch to draw
+  RobotParams robot;            ///< robot footprint (the physics' size)
+  BallParams ball;              ///< ball radius
+  /// Robot-top patterns of the yellow and blue team (index TeamColor): what the
+  /// tops show, and the robots' height. Their footprint and ball must be `robot`'s
+  /// and `ball`'s.
+  std::array<RobotPattern, 2> patterns{};
+  /// Throws std::invalid_argument naming the first bad field (e.g. "model.fov_y_deg",
+  /// "patterns.blue.ids.1[0].color").
   void Validate() const;
 };
 

@@ -89,9 +89,14 @@ struct Renderer::Impl {
   CameraConfig cfg;
   std::uint64_t seed = 0;
   std::shared_ptr<const StaticScene> scene;
-  const StaticScene* sc = nullptr;  ///< scene.get()
-  cv::Vec3f colors[10];  ///< float palette: 0 ball, 1 yellow, 2 blue, 3..5 id, 6 top, 7 side
-  double half = 0, height = 0, patch_half = 0, patch_off = 0, radius = 0;
+  const StaticScene* sc = nullptr;              ///< scene.get()
+  cv::Vec3f ball_color, top_color, side_color;  ///< float palette
+  struct Painted {
+    PatternShape shape;
+    cv::Vec3f color;
+  };
+  std::array<std::vector<Painted>, kNumRobots> tops;  ///< per robot: team shape, then ID shapes
+  double half = 0, height = 0, radius = 0;
 
   bool ProjectSafe(const Vec3& w, cv::Point2d* px) const;
   void BodyRoi(Body* b) const;
@@ -290,7 +295,7 @@ void Renderer::Impl::Shade(const BodySample& s, int kind, const double o[3], con
                  nz = (ocz + t * d[2]) / radius;
     constexpr double kLx = 0.2, kLy = 0.3, kLz = 0.932737905;  // unit vector
     const double lambert = std::max(0.0, nx * kLx + ny * kLy + nz * kLz);
-    *color = colors[0] * static_cast<float>(0.35 + 0.65 * lambert);
+    *color = ball_color * static_cast<float>(0.35 + 0.65 * lambert);
     return;
   }
   // Box: the ray enters through the top (z = height) or, failing that, through
@@ -301,17 +306,13 @@ void Renderer::Impl::Shade(const BodySample& s, int kind, const double o[3], con
   const double lx = s.c * ax + s.s * ay, ly = -s.s * ax + s.c * ay;
   if (std::abs(lx) <= half && std::abs(ly) <= half) {
     *best_t = rp.t_top;
-    if (std::abs(ly) <= patch_half) {
-      if (std::abs(lx + patch_off) <= patch_half) {
-        *color = colors[1 + (kind >= kRobotsPerTeam ? 1 : 0)];
-        return;
-      }
-      if (std::abs(lx - patch_off) <= patch_half) {
-        *color = colors[3 + kind % kRobotsPerTeam];
+    for (const Painted& p : tops[static_cast<size_t>(kind)]) {
+      if (p.shape.Contains(lx, ly)) {
+        *color = p.color;
         return;
       }
     }
-    *color = colors[6];
+    *color = top_color;
     return;
   }
   const double bx = rp.floor_x - s.x, by = rp.floor_y - s.y;
@@ -341,7 +342,7 @@ void Renderer::Impl::Shade(const BodySample& s, int kind, const double o[3], con
   const double t = rp.t_top + q_in * (rp.t_floor - rp.t_top);
   if (t >= *best_t) return;
   *best_t = t;
-  *color = colors[7] * (axis == 0 ? 0.8f : 0.65f);
+  *color = side_color * (axis == 0 ? 0.8f : 0.65f);
 }
 
 void Renderer::Impl::DrawRoi(const cv::Rect& roi, const std::vector<const Body*>& bodies,
@@ -472,14 +473,21 @@ Renderer::Renderer(const CameraConfig& config, std::uint64_t seed,
   m.scene = std::move(scene);
   m.sc = m.scene.get();
   m.half = 0.5 * config.robot.size_m;
-  m.height = config.robot.size_m;
-  m.patch_half = 0.5 * config.patch_size_m;
-  m.patch_off = config.patch_offset_m;
+  m.height = config.patterns[0].robot_height_m;  // Validate: both patterns share it
   m.radius = config.ball.radius_m;
   const Palette& p = config.palette;
-  const cv::Vec3b list[8] = {p.ball,  p.yellow, p.blue,      p.id[0],
-                             p.id[1], p.id[2],  p.robot_top, p.robot_side};
-  for (int i = 0; i < 8; ++i) m.colors[i] = cv::Vec3f(list[i][0], list[i][1], list[i][2]);
+  const auto vec = [](const cv::Vec3b& c) { return cv::Vec3f(c[0], c[1], c[2]); };
+  m.ball_color = vec(*p.Find(kBallClass));
+  m.top_color = vec(p.robot_top);
+  m.side_color = vec(p.robot_side);
+  for (int i = 0; i < kNumRobots; ++i) {
+    const RobotId rid = RobotAt(i);
+    const RobotPattern& pat = config.patterns[static_cast<size_t>(rid.team)];
+    m.tops[static_cast<size_t>(i)].push_back({pat.team, vec(*p.Find(TeamName(rid.team)))});
+    for (const PatternShape& sh : pat.ids[static_cast<size_t>(rid.id)]) {
+      m.tops[static_cast<size_t>(i)].push_back({sh, vec(*p.Find(sh.color))});
+    }
+  }
 }
 
 Renderer::~Renderer() = default;

@@ -46,7 +46,12 @@ TEST(CameraConfig, BadValuesNameTheField) {
   ExpectRejected([](CameraConfig& c) { c.imperfections.drop_rate = 1.5; },
                  "imperfections.drop_rate");
   ExpectRejected([](CameraConfig& c) { c.ball.radius_m = 0; }, "ball.radius_m");
-  ExpectRejected([](CameraConfig& c) { c.patch_size_m = 0.05; }, "patch_offset_m");
+  ExpectRejected([](CameraConfig& c) { c.patterns[1].ids[2][0].length_m = 0.05; },
+                 "patterns.blue.ids.2[0]");
+  ExpectRejected([](CameraConfig& c) { c.patterns[0].ids[1][0].color = "teal"; },
+                 "patterns.yellow");
+  ExpectRejected([](CameraConfig& c) { c.patterns[0].robot_size_m = 0.07; },
+                 "patterns.yellow.robot.size_m");
 }
 
 }  // namespace

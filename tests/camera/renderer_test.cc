@@ -73,13 +73,14 @@ TEST(Renderer, HeadingRecoveredFromPatchesWithinOneDegree) {
       rs.active = true;
       rs.pose = {-0.45 + 0.18 * index, 0.25 - 0.1 * index, DegToRad(deg)};
       const Frame f = r.Render(s);
-      const cv::Vec3b team = id.team == TeamColor::kYellow ? pal.yellow : pal.blue;
+      const cv::Vec3b team = *pal.Find(TeamName(id.team));
+      const cv::Vec3b mark = *pal.Find(r.config().patterns[0].ids[id.id][0].color);
       // Look only around this robot's top (the ball's dark rim is reddish too).
       const cv::Point2d top = r.Project({rs.pose.x, rs.pose.y, r.config().robot.size_m});
       const cv::Rect around(static_cast<int>(top.x) - 20, static_cast<int>(top.y) - 20, 41, 41);
       double tm = 0, im = 0;
       const cv::Point2d tc = testing::WeightedCentroid(f.bgr, team, around, &tm);
-      const cv::Point2d ic = testing::WeightedCentroid(f.bgr, pal.id[id.id], around, &im);
+      const cv::Point2d ic = testing::WeightedCentroid(f.bgr, mark, around, &im);
       ASSERT_GT(tm, 50);  // a 3 cm patch is ~10 x 10 px
       ASSERT_GT(im, 50);
       // Image v points along world -y for the overhead camera.

@@ -48,8 +48,8 @@ TEST(CameraIo, ReadsEveryGroup) {
       "  drop_rate: 0.1\n"
       "palette:\n"
       "  ball: [250, 110, 5]\n"
-      "  id2: [200, 0, 200]\n"
-      "patch_size_m: 0.028\n");
+      "  magenta: [200, 0, 200]\n"
+      "  teal: [0, 128, 128]\n");
   const camera::CameraConfig c = LoadCameraConfig(path);
   std::filesystem::remove(path);
   EXPECT_EQ(c.model.position, (Vec3{0.1, -0.2, 2.2}));
@@ -62,9 +62,11 @@ TEST(CameraIo, ReadsEveryGroup) {
   EXPECT_EQ(c.imperfections.exposure_s, 0.004);
   EXPECT_EQ(c.imperfections.drop_rate, 0.1);
   EXPECT_EQ(c.imperfections.vignetting, camera::Imperfections{}.vignetting);
-  EXPECT_EQ(c.palette.ball, cv::Vec3b(5, 110, 250));  // RGB in the file, BGR in memory
-  EXPECT_EQ(c.palette.id[2], cv::Vec3b(200, 0, 200));
-  EXPECT_EQ(c.patch_size_m, 0.028);
+  EXPECT_EQ(*c.palette.Find("ball"), cv::Vec3b(5, 110, 250));  // RGB in the file, BGR in memory
+  EXPECT_EQ(*c.palette.Find("magenta"), cv::Vec3b(200, 0, 200));
+  ASSERT_NE(c.palette.Find("teal"), nullptr);  // a new class colour, appended
+  EXPECT_EQ(*c.palette.Find("teal"), cv::Vec3b(128, 128, 0));
+  EXPECT_EQ(c.palette.classes.size(), camera::DefaultClassColors().size() + 1);
 }
 
 TEST(CameraIo, UnknownKeyNamesFileLineAndKey) {

@@ -86,11 +86,25 @@ TEST_F(VisionIoTest, ShippedColorFileEqualsTheDefaults) {
 TEST_F(VisionIoTest, ColorFileOverridesAndErrors) {
   const vision::ColorClasses c =
       LoadColorClasses(Write("c.yaml", "ball: {h: [5, 22]}\nred: {s: [100, 255]}\n"));
-  EXPECT_EQ(c.ball.h_min, 5);
-  EXPECT_EQ(c.ball.h_max, 22);
-  EXPECT_EQ(c.ball.s_min, vision::ColorClasses{}.ball.s_min);
-  EXPECT_EQ(c.red.s_min, 100);
+  const vision::HsvRange& ball = c.Get("ball")->ranges[0];
+  EXPECT_EQ(ball.h_min, 5);
+  EXPECT_EQ(ball.h_max, 22);
+  EXPECT_EQ(ball.s_min, vision::ColorClasses{}.Get("ball")->ranges[0].s_min);
+  EXPECT_EQ(c.Get("red")->ranges[0].s_min, 100);
+  // A new class needs all three channels; a list is a union of complete boxes.
   EXPECT_THROW(LoadColorClasses(Write("d.yaml", "orange: {h: [5, 22]}\n")), ConfigError);
+  const vision::ColorClasses added = LoadColorClasses(
+      Write("d2.yaml",
+            "teal: {h: [84, 96], s: [60, 140], v: [60, 255]}\n"
+            "red: [{h: [175, 180], s: [150, 255], v: [60, 255]}, {h: [0, 3], s: [150, 255], "
+            "v: [60, 255]}]\n"));
+  ASSERT_NE(added.Get("teal"), nullptr);
+  EXPECT_EQ(added.Find("teal"), static_cast<int>(vision::ColorClasses{}.classes.size()) + 1);
+  EXPECT_EQ(added.Get("red")->ranges.size(), 2u);
+  EXPECT_EQ(LoadColorClasses(Write("d3.yaml", ColorClassesToYaml(added))), added);
+  EXPECT_THROW(LoadColorClasses(Write("d4.yaml", "Teal: {h: [1, 2], s: [1, 2], v: [1, 2]}\n")),
+               ConfigError);
+  EXPECT_THROW(LoadColorClasses(Write("d5.yaml", "red: []\n")), ConfigError);
   EXPECT_THROW(LoadColorClasses(Write("e.yaml", "ball: {h: [5, 222]}\n")), ConfigError);
   EXPECT_THROW(LoadColorClasses(Write("f.yaml", "ball: {s: [200, 100]}\n")), ConfigError);
   EXPECT_THROW(LoadColorClasses(Write("g.yaml", "ball: {hue: [1, 2]}\n")), ConfigError);

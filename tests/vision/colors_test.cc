@@ -30,29 +30,70 @@ TEST(ColorsTest, BgrToHsvMatchesOpenCv) {
 
 struct Swatch {
   cv::Vec3b bgr;
-  ColorClass want;
+  const char* want;
 };
 
-// The DESIGN.md palette, bright and dimmed to the vignetted corners (gain 0.7).
+// The renderer's default class colours, bright and dimmed to the vignetted corners
+// (gain 0.7); the scene's greys, black and white are no class.
 TEST(ColorsTest, DefaultPaletteClassifiesUnderBrightnessChanges) {
-  const ColorTable table{ColorClasses{}};
+  const ColorClasses classes;
+  const ColorTable table{classes};
   const std::vector<Swatch> swatches = {
-      {{0, 120, 255}, ColorClass::kBall},   {{0, 230, 255}, ColorClass::kYellow},
-      {{255, 60, 0}, ColorClass::kBlue},    {{0, 0, 230}, ColorClass::kRed},
-      {{0, 200, 0}, ColorClass::kGreen},    {{230, 0, 230}, ColorClass::kMagenta},
-      {{0, 0, 0}, ColorClass::kNone},       {{255, 255, 255}, ColorClass::kNone},
-      {{45, 45, 45}, ColorClass::kNone},    {{90, 90, 90}, ColorClass::kNone},
-      {{200, 200, 200}, ColorClass::kNone}, {{60, 60, 60}, ColorClass::kNone}};
+      {{0, 120, 255}, "ball"},       {{0, 230, 255}, "yellow"},
+      {{255, 60, 0}, "blue"},        {{0, 0, 230}, "red"},
+      {{0, 200, 0}, "green"},        {{230, 0, 230}, "magenta"},
+      {{220, 220, 0}, "cyan"},       {{200, 150, 255}, "pink"},
+      {{255, 200, 130}, "sky_blue"}, {{140, 255, 140}, "light_green"},
+      {{0, 0, 0}, "none"},           {{255, 255, 255}, "none"},
+      {{45, 45, 45}, "none"},        {{90, 90, 90}, "none"},
+      {{200, 200, 200}, "none"},     {{60, 60, 60}, "none"}};
   for (const Swatch& s : swatches) {
     for (double gain : {1.0, 0.85, 0.7}) {
       const cv::Vec3b p(cv::saturate_cast<uchar>(s.bgr[0] * gain),
                         cv::saturate_cast<uchar>(s.bgr[1] * gain),
                         cv::saturate_cast<uchar>(s.bgr[2] * gain));
-      EXPECT_EQ(table.Classify(p.val), s.want)
-          << "pixel " << p << " wants " << ColorClassName(s.want) << " got "
-          << ColorClassName(table.Classify(p.val));
+      EXPECT_EQ(classes.Name(table.Classify(p.val)), s.want) << "pixel " << p << " gain " << gain;
     }
   }
+}
+
+TEST(ColorsTest, AtLeastEightNamedClassesAndTheRequiredOnes) {
+  const ColorClasses c;
+  EXPECT_GE(c.classes.size(), 8u);
+  EXPECT_EQ(c.Find("ball"), 1);
+  EXPECT_NE(c.Find("yellow"), kNoClass);
+  EXPECT_NE(c.Find("blue"), kNoClass);
+  EXPECT_EQ(c.Find("teal"), kNoClass);
+  EXPECT_EQ(c.Name(kNoClass), "none");
+  ColorClasses no_ball;
+  no_ball.classes.erase(no_ball.classes.begin());
+  EXPECT_THROW(no_ball.Validate(), std::invalid_argument);
+  ColorClasses twice;
+  twice.classes.push_back(twice.classes.front());
+  EXPECT_THROW(twice.Validate(), std::invalid_argument);
+  try {
+    (void)c.Require("teal", "pattern x");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("pattern x: no colour class 'teal'"), std::string::npos);
+  }
+}
+
+// A class added by name, with a union of two boxes, claims exactly its boxes.
+TEST(ColorsTest, AddedClassWithTwoRangesClassifiesBoth) {
+  ColorClasses c;
+  c.Set("teal_or_white", {{84, 96, 60, 140, 60, 255}, {0, 180, 0, 20, 230, 255}});
+  const ColorTable table{c};
+  const ColorClass id = c.Find("teal_or_white");
+  ASSERT_NE(id, kNoClass);
+  const uchar white[3] = {250, 250, 250}, pale_teal[3] = {200, 200, 100}, black[3] = {0, 0, 0};
+  EXPECT_EQ(table.Classify(white), id);
+  EXPECT_EQ(table.Classify(pale_teal), id);
+  EXPECT_EQ(table.Classify(black), kNoClass);
+  // More than 31 classes do not fit a 32-bit class mask.
+  ColorClasses many;
+  for (int i = 0; i < 30; ++i) many.Set("c" + std::to_string(i), {{0, 1, 0, 1, 0, 1}});
+  EXPECT_THROW(many.Validate(), std::invalid_argument);
 }
 
 TEST(ColorsTest, NoisyBlackFieldIsNeverAColour) {
@@ -62,7 +103,7 @@ TEST(ColorsTest, NoisyBlackFieldIsNeverAColour) {
     const uchar b = static_cast<uchar>(rng() % 20), g = static_cast<uchar>(rng() % 20),
                 r = static_cast<uchar>(rng() % 20);
     const uchar p[3] = {b, g, r};
-    EXPECT_EQ(table.Classify(p), ColorClass::kNone);
+    EXPECT_EQ(table.Classify(p), kNoClass);
   }
 }
 
@@ -77,11 +118,10 @@ TEST(ColorsTest, TableAgreesWithThresholdsAwayFromBinEdges) {
               r = static_cast<int>(rng() % 64) * 4 + 2;
     int h, s, v;
     BgrToHsv(b, g, r, &h, &s, &v);
-    ColorClass want = ColorClass::kNone;
-    for (int c = 1; c < kNumColorClasses; ++c) {
-      if (classes.at(static_cast<ColorClass>(c)).Contains(h, s, v)) {
-        want = static_cast<ColorClass>(c);
-        break;
+    ColorClass want = kNoClass;
+    for (size_t c = 0; c < classes.classes.size() && want == kNoClass; ++c) {
+      for (const HsvRange& range : classes.classes[c].ranges) {
+        if (range.Contains(h, s, v)) want = static_cast<ColorClass>(c + 1);
       }
     }
     const uchar p[3] = {static_cast<uchar>(b), static_cast<uchar>(g), static_cast<uchar>(r)};
@@ -93,7 +133,7 @@ TEST(ColorsTest, TableAgreesWithThresholdsAwayFromBinEdges) {
 
 TEST(ColorsTest, ValidateNamesTheBadField) {
   ColorClasses c;
-  c.green.s_min = 300;
+  c.classes[static_cast<size_t>(c.Find("green") - 1)].ranges[0].s_min = 300;
   try {
     c.Validate();
     FAIL() << "expected std::invalid_argument";

@@ -7,4 +7,3 @@ model:
   k1: -0.08
 imperfections: {noise_sigma: 2, vignetting: 0.2, flicker: 0.05, exposure_s: 0.01, drop_rate: 0.1}
 palette: {ball: [255, 120, 0], yellow: [255, 230, 0]}
-patch_size_m: 0.03
