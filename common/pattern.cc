@@ -269,7 +269,9 @@ void RobotPattern::Validate(double tolerance_m, double gap_m) const {
       if (MatchUnderRotation(pa, pb, tolerance_m, false, &turn)) {
         std::ostringstream os;
         os << "ids " << std::min(a, b) << " and " << std::max(a, b) << " cannot be told apart: ";
-        if (pa.size() == pb.size()) {
+        if (pa.size() == pb.size() && std::abs(RadToDeg(turn)) < 1.0) {
+          os << "both have the same shapes in the same colours";
+        } else if (pa.size() == pb.size()) {
           os << "id " << a << " turned by " << std::lround(RadToDeg(turn)) << " deg looks like id "
              << b;
         } else {

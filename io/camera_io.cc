@@ -70,6 +70,7 @@ void ReadCameraConfig(StrictMap& map, camera::CameraConfig* config) {
     m.Get("noise_sigma", &im.noise_sigma);
     m.Get("vignetting", &im.vignetting);
     m.Get("lighting_gradient", &im.lighting_gradient);
+    m.Get("light_gain", &im.light_gain);
     m.Get("flicker", &im.flicker);
     m.Get("exposure_s", &im.exposure_s);
     m.Get("drop_rate", &im.drop_rate);

@@ -1,8 +1,9 @@
 #pragma once
 // YAML reader of the camera configuration (sb::camera::CameraConfig).
-// Keys mirror the struct: model.*, imperfections.*, palette.* (RGB triples),
-// patch_size_m, patch_offset_m. field / robot / ball are not read here: they
-// come from the simulation config so camera and physics agree.
+// Keys mirror the struct: model.*, imperfections.*, palette.* (RGB triples; any
+// key other than the scene's paints the colour class of that name). field /
+// robot / ball are not read here: they come from the simulation config so camera
+// and physics agree; the robot-top patterns come from pattern files (pattern_io.h).
 
 #include <string>
 

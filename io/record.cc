@@ -8,6 +8,7 @@
 
 #include "common/hash.h"
 #include "io/files.h"
+#include "io/pattern_io.h"
 
 #ifndef SB_VERSION
 #define SB_VERSION "unknown"
@@ -111,6 +112,13 @@ json SettingsJson(const match::ControllerSettings& s) {
           {"rules_hash", rules}};
 }
 
+// A pattern by name and content: an edited file under the same name is another run.
+json PatternJson(const RobotPattern& p) {
+  Fnv1a h;
+  h.Add(std::string_view(PatternToYaml(p)));
+  return {{"name", p.name}, {"hash", Hex(h.value())}};
+}
+
 }  // namespace
 
 const char* ProgramVersion() { return SB_VERSION; }
@@ -151,6 +159,7 @@ json RunJson(const match::MatchOptions& o, std::uint64_t base_seed, std::int64_t
         {"drop_rate", Exact(c.drop_rate)},
         {"tilt_deg", Exact(c.tilt_deg)},
         {"k1", Exact(c.k1)}}},
+      {"patterns", {{"home", PatternJson(o.patterns[0])}, {"away", PatternJson(o.patterns[1])}}},
       {"truth_noise",
        {{"pos_sigma_m", o.truth_noise.pos_sigma_m},
         {"heading_sigma_rad", o.truth_noise.heading_sigma_rad},

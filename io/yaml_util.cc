@@ -9,13 +9,14 @@
 #include <vector>
 
 namespace sb::io {
-namespace {
 
 std::string At(const std::string& file, const YAML::Mark& m) {
   // yaml-cpp lines are 0-based; editors count from 1.
   if (m.line < 0) return file;
   return file + ":" + std::to_string(m.line + 1);
 }
+
+namespace {
 
 // Rejects duplicate keys (yaml-cpp keeps both and reads the first) and bounds
 // the nodes a reader may visit: an alias is one node in memory but is walked

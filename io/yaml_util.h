@@ -28,6 +28,9 @@ YAML::Node LoadYamlFile(const std::string& path);
 /// Parses YAML text like LoadYamlFile; `name` stands for the file in messages.
 YAML::Node LoadYamlString(const std::string& text, const std::string& name);
 
+/// "file:line" of a YAML position ("file" when it has none).
+std::string At(const std::string& file, const YAML::Mark& m);
+
 /// A YAML mapping read key by key; Finish() rejects keys nobody asked for.
 class StrictMap {
  public:

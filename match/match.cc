@@ -81,6 +81,7 @@ MatchConfig BuildMatchConfig(const MatchOptions& o) {
   c.camera.field = c.sim.field;
   c.camera.robot = c.sim.robot;
   c.camera.ball = c.sim.ball;
+  c.camera.patterns = o.patterns;
   auto& im = c.camera.imperfections;
   if (o.camera.noise_sigma) im.noise_sigma = *o.camera.noise_sigma;
   if (o.camera.vignetting) im.vignetting = *o.camera.vignetting;
@@ -99,6 +100,10 @@ MatchConfig BuildMatchConfig(const MatchOptions& o) {
   c.strategy.ball = c.sim.ball;
   c.strategy.max_wheel_speed_mps = c.sim.robot.max_wheel_speed_mps;
   c.limits.max_wheel_speed_mps = c.sim.robot.max_wheel_speed_mps;
+  // Patterns against the physics (their footprint and ball) in either mode, so a
+  // truth-mode record never names a pattern its robots could not carry.
+  c.camera.Validate();
+  c.vision.Validate();
   return c;
 }
 

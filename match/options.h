@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "common/choice.h"
+#include "common/pattern.h"
 #include "common/types.h"
 #include "common/world_state.h"
 #include "controller/motion.h"
@@ -97,6 +98,9 @@ struct MatchOptions {
   bool yellow_defends_left = true;  ///< yellow's goal is at x < 0
   int forecast_steps = 30;          ///< ball forecast points per observation
   InitialState initial;             ///< start placement
+  /// Robot-top patterns of the yellow and blue team (vision mode: what the camera
+  /// shows and the vision looks for); footprint and ball must match the physics.
+  std::array<RobotPattern, 2> patterns{};
 };
 
 /// Throws std::invalid_argument naming the first bad field.

@@ -10,5 +10,6 @@ add_executable(soccerbench
   cmd_tune.cc
   cmd_serve.cc
   controller_args.cc
+  pattern_args.cc
 )
 target_link_libraries(soccerbench PRIVATE sb::match sb::io sb::bench sb::report sb::net CLI11::CLI11)

@@ -13,10 +13,12 @@
 #include "io/files.h"
 #include "io/record.h"
 #include "io/scenario_io.h"
+#include "match/match.h"
 #include "report/ecdf_plot.h"
 #include "report/interval_plot.h"
 #include "tools/commands.h"
 #include "tools/controller_args.h"
+#include "tools/pattern_args.h"
 
 namespace sb::tools {
 namespace {
@@ -110,6 +112,8 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
   auto* o_plant = AddChoiceOption(c, "--plant", &a->plant, "posture drill: where the robot moves");
   auto ctl = std::make_shared<ControllerArgs>();
   AddControllerOptions(c, ctl.get());
+  auto pat = std::make_shared<PatternArgs>();
+  AddPatternOptions(c, pat.get());
   auto* o_sweep =
       c->add_option("--sweep", a->sweep, "noise=0,1,2,4 or latency=35,70,...: goal rate per value");
   auto* o_plot = c->add_option("--plot", a->plot, "sweep: PNG plot");
@@ -152,9 +156,12 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
       b.check_invariants = a->check_invariants;
       if (!a->shard.empty()) std::tie(b.shard_index, b.shard_count) = bench::ParseShard(a->shard);
       ApplyControllerOptions(*ctl, o_home->count() > 0, o_away->count() > 0, &b.match);
+      b.match.patterns = ApplyPatternOptions(*pat, b.match.patterns);
       match::Validate(b.match);
+      (void)match::BuildMatchConfig(b.match);  // patterns against the physics, before any match
       std::vector<std::string> inputs = ControllerInputs(*ctl);
       inputs.push_back(a->config);
+      for (const std::string& f : PatternInputs(*pat)) inputs.push_back(f);
       io::CheckOutputPath("--out", a->out, inputs);
       io::CheckOutputPath("--plot", a->plot, inputs, /*image=*/true);
       io::CheckDistinctOutputs({{"--out", a->out}, {"--plot", a->plot}});

@@ -17,6 +17,7 @@
 #include "io/vision_io.h"
 #include "io/yaml_util.h"
 #include "tools/commands.h"
+#include "tools/pattern_args.h"
 #include "vision/pipeline.h"
 
 namespace sb::tools {
@@ -67,6 +68,7 @@ void AddDetectCommand(CLI::App& app, Handler* run) {
     double period_s = 0.035;
     double vmax_mps = 4.0;
     std::vector<std::string> images;
+    PatternArgs patterns;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
@@ -82,6 +84,7 @@ void AddDetectCommand(CLI::App& app, Handler* run) {
   cmd->add_option("--vmax", o->vmax_mps, "fastest ball speed in m/s (v_max of eq. (3))")
       ->check(Within(0.01, 100.0));
   cmd->add_option("images", o->images, "PNG/JPEG images")->required();
+  AddPatternOptions(cmd, &o->patterns);
   cmd->callback([o, run] {
     *run = [o] {
       const vision::Calibration calib = io::LoadCalibration(o->calib);
@@ -89,11 +92,19 @@ void AddDetectCommand(CLI::App& app, Handler* run) {
       if (!o->colors.empty()) config.colors = io::LoadColorClasses(o->colors);
       config.period_s = o->period_s;
       config.ball_vmax_mps = o->vmax_mps;
+      // Robot height, shapes and the ball's size come from the patterns.
+      config.patterns = ApplyPatternOptions(o->patterns, config.patterns);
+      config.ball.radius_m = 0.5 * config.patterns[0].ball_diameter_m;
+      if (config.patterns[1].ball_diameter_m != config.patterns[0].ball_diameter_m) {
+        throw std::invalid_argument("--yellow-pattern and --blue-pattern give different balls");
+      }
       std::optional<vision::VisionPipeline> built;
       try {
         built.emplace(config, calib);
       } catch (const std::invalid_argument& e) {
-        throw io::ConfigError(o->calib + ": " + e.what());
+        throw io::ConfigError(std::string(e.what()).rfind("vision.", 0) == 0
+                                  ? std::string("detect: ") + e.what()
+                                  : o->calib + ": " + e.what());
       }
       vision::VisionPipeline& pipeline = *built;
       // Overlays: checked before any frame is processed. One per image, never onto an

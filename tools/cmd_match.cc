@@ -17,6 +17,7 @@
 #include "report/video.h"
 #include "tools/commands.h"
 #include "tools/controller_args.h"
+#include "tools/pattern_args.h"
 
 namespace sb::tools {
 namespace {
@@ -70,6 +71,8 @@ void AddMatchCommand(CLI::App& app, Handler* run) {
   c->add_option("--config", a->config, "YAML match config (scenario schema, no expect)");
   auto ctl = std::make_shared<ControllerArgs>();
   AddControllerOptions(c, ctl.get());
+  auto pat = std::make_shared<PatternArgs>();
+  AddPatternOptions(c, pat.get());
   c->add_flag("--check-invariants", a->check_invariants,
               "check finiteness, containment, overlaps, wheel limits, score and vision ids every "
               "frame (docs/RELIABILITY.md); exit 1 on a violation");
@@ -95,11 +98,13 @@ void AddMatchCommand(CLI::App& app, Handler* run) {
       if (o_pred->count()) opt.predictor = cli->predictor;
       if (o_cal->count()) opt.calib_model = cli->calib_model;
       ApplyControllerOptions(*ctl, o_home->count() > 0, o_away->count() > 0, &opt);
+      opt.patterns = ApplyPatternOptions(*pat, opt.patterns);
       match::MatchConfig cfg = match::BuildMatchConfig(opt);
       cfg.collect_rule_stats = a->rule_stats;
 
       std::vector<std::string> inputs = ControllerInputs(*ctl);
       inputs.push_back(a->config);
+      for (const std::string& f : PatternInputs(*pat)) inputs.push_back(f);
       io::CheckOutputPath("--log", a->log, inputs);
       io::CheckOutputPath("--plot", a->plot, inputs, /*image=*/true);
       io::CheckOutputPath("--record", a->record, inputs);

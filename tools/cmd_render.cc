@@ -19,6 +19,7 @@
 #include "match/match.h"
 #include "sim/sim.h"
 #include "tools/commands.h"
+#include "tools/pattern_args.h"
 
 #ifdef SB_WITH_OSMESA
 #include <opencv2/imgcodecs.hpp>
@@ -38,6 +39,7 @@ struct RenderOptions {
   std::string truth;
   std::string camera;
   std::string points;
+  PatternArgs patterns;
 };
 
 #ifdef SB_WITH_OSMESA
@@ -106,7 +108,8 @@ int RunRender(const RenderOptions& o) {
     throw std::invalid_argument("render: give --out FRAME.png and/or --points POINTS.yaml");
   }
   // Every output is checked before the (possibly long) run to the frame.
-  const std::vector<std::string> inputs = {o.scenario, o.camera};
+  std::vector<std::string> inputs = {o.scenario, o.camera};
+  for (const std::string& f : PatternInputs(o.patterns)) inputs.push_back(f);
   io::CheckOutputPath("--out", o.out, inputs, /*image=*/true);
   io::CheckOutputPath("--truth", o.truth, inputs);
   io::CheckOutputPath("--points", o.points, inputs);
@@ -120,6 +123,7 @@ int RunRender(const RenderOptions& o) {
   }
   // The scene comes from the real loop (truth mode: no frames rendered on the way).
   options.mode = match::Mode::kTruth;
+  options.patterns = ApplyPatternOptions(o.patterns, options.patterns);
   match::MatchConfig config = match::BuildMatchConfig(options);
   WorldState state = match::InitialWorld(config);
   if (o.time_s > 0) {
@@ -181,6 +185,7 @@ void AddRenderCommand(CLI::App& app, Handler* run) {
   cmd->add_option("--camera", opts->camera, "Camera config YAML (see docs/notes/camera.md)");
   cmd->add_option("--points", opts->points,
                   "Write calibration targets: points: [{u, v, x, y, z}, ...] (pixels, metres)");
+  AddPatternOptions(cmd, &opts->patterns);
   cmd->callback([opts, run] { *run = [opts] { return RunRender(*opts); }; });
 }
 

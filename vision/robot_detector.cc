@@ -178,6 +178,14 @@ int RobotDetector::Fit(const BlobFinder& finder, const std::vector<int>& ids,
             }
             const double c = std::cos(theta), s = std::sin(theta);
             const Vec2 centre{om.x - (c * mm.x - s * mm.y), om.y - (s * mm.x + c * mm.y)};
+            // Distances cannot tell a pattern from its mirror image (an id from
+            // another whose colours swap sides): the fit's own residual can.
+            for (size_t i = 0; i < obs.size(); ++i) {
+              const Vec2 fit{centre.x + c * model[i].x - s * model[i].y,
+                             centre.y + s * model[i].x + c * model[i].y};
+              err = std::max(err, Norm(fit - obs[i]));
+            }
+            if (err > tol) return;
             Candidate cand{err, static_cast<int>(t.color), rid, {a.blob}, {}};
             for (const int m : pick) cand.blobs.push_back(marks[m].blob);
             cand.pose = {centre.x, centre.y, WrapAngle(theta)};

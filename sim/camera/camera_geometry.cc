@@ -184,6 +184,8 @@ void CameraConfig::Validate() const {
         "imperfections.exposure_s", "must be in [0, 0.1] s");
   Check(Finite(im.drop_rate) && im.drop_rate >= 0.0 && im.drop_rate <= 1.0,
         "imperfections.drop_rate", "must be in [0, 1]");
+  Check(Finite(im.light_gain) && im.light_gain > 0.0 && im.light_gain <= 4.0,
+        "imperfections.light_gain", "must be in (0, 4]");
   Check(im.max_blur_samples >= 1 && im.max_blur_samples <= 64, "imperfections.max_blur_samples",
         "must be in [1, 64]");
   Check(Finite(field.length_m) && field.length_m > 0, "field.length_m", "must be positive");

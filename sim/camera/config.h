@@ -39,6 +39,7 @@ struct Imperfections {
   double noise_sigma = 2.0;        ///< Gaussian pixel noise, std dev in 8-bit levels
   double vignetting = 0.25;        ///< gain loss at the image corners: g = 1 - v (r/r_corner)^2
   double lighting_gradient = 0.0;  ///< uneven lighting: gain *= 1 + g (u - cx) / cx
+  double light_gain = 1.0;         ///< overall light level: gain *= this (0.5: half the light)
   double flicker = 0.02;           ///< per-frame global gain, std dev (gain = 1 + flicker N(0,1))
   double exposure_s = 0.010;       ///< motion blur: exposure centred on the capture tick
   double drop_rate = 0;            ///< probability that a frame is dropped

@@ -165,7 +165,7 @@ void StaticScene::BuildRays() {
 
 void StaticScene::BuildGain() {
   const Imperfections& im = cfg.imperfections;
-  if (im.vignetting == 0.0 && im.lighting_gradient == 0.0) return;
+  if (im.vignetting == 0.0 && im.lighting_gradient == 0.0 && im.light_gain == 1.0) return;
   const int w = geom.width, h = geom.height;
   gain.create(h, w, CV_32F);
   const double r2c = geom.cx * geom.cx + geom.cy * geom.cy;
@@ -174,6 +174,7 @@ void StaticScene::BuildGain() {
       const double du = u - geom.cx, dv = v - geom.cy;
       double g = 1.0 - im.vignetting * (du * du + dv * dv) / (r2c > 0 ? r2c : 1.0);
       g *= 1.0 + im.lighting_gradient * du / (geom.cx > 0 ? geom.cx : 1.0);
+      g *= im.light_gain;
       gain.at<float>(v, u) = static_cast<float>(g);
     }
   }
@@ -440,7 +441,7 @@ std::uint64_t StaticSceneKey(const CameraConfig& c) {
     h.Add(v);
   }
   const Imperfections& im = c.imperfections;
-  for (double v : {im.vignetting, im.lighting_gradient, im.noise_sigma}) h.Add(v);
+  for (double v : {im.vignetting, im.lighting_gradient, im.noise_sigma, im.light_gain}) h.Add(v);
   return h.value();
 }
 
