@@ -200,7 +200,7 @@ cv::Mat DecodeCameraImage(const std::string& bytes, const std::string& path, cv:
     throw ConfigError(path + ": image has an alpha channel; expected plain RGB");
   }
   if (img.channels() != 3) throw ConfigError(path + ": image is not 3-channel colour");
-  if (img.size() != expected) {
+  if (!expected.empty() && img.size() != expected) {
     throw ConfigError(path + ": image is " + describe() + ", calibration is " +
                       std::to_string(expected.width) + "x" + std::to_string(expected.height));
   }

@@ -51,7 +51,8 @@ void WriteFileAtomic(const std::string& path, const std::string& contents);
 inline constexpr std::size_t kMaxImageBytes = std::size_t{64} << 20;
 
 /// Reads a camera image for the vision pipeline: at most kMaxImageBytes, 8-bit
-/// 3-channel colour (grayscale, alpha and 16-bit refused by name), of size `expected`.
+/// 3-channel colour (grayscale, alpha and 16-bit refused by name), of size `expected`
+/// (any size when `expected` is empty).
 /// Throws ConfigError "path: why".
 cv::Mat ReadCameraImage(const std::string& path, cv::Size expected);
 

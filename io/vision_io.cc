@@ -239,6 +239,48 @@ vision::ColorClasses ParseColorClassesFile(const YAML::Node& root, const std::st
   return c;
 }
 
+std::vector<vision::ClassSamples> LoadColorSamples(const std::string& path) {
+  const YAML::Node root = LoadYamlFile(path);
+  StrictMap top(root, path);
+  std::vector<vision::ClassSamples> out;
+  if (!root.IsMap() || root.size() == 0) top.Fail(root, "samples", "expected class: [points]");
+  for (const std::string& name : top.Keys()) {
+    const YAML::Node list = top.Raw(name);
+    if (name.empty() || name == "none" ||
+        name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos) {
+      top.Fail(list, name, "a colour-class name is lowercase letters, digits and _");
+    }
+    if (!list.IsSequence() || list.size() == 0 || list.size() > 100000) {
+      top.Fail(list, name, "a list of points [u, v] and rectangles {rect: [x, y, w, h]}");
+    }
+    vision::ClassSamples cs{name, {}};
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      const YAML::Node item = list[k];
+      std::vector<int> v;
+      bool rect = false;
+      try {
+        if (item.IsMap()) {
+          StrictMap m(item, path, name + "[" + std::to_string(k) + "]");
+          m.Require("rect", &v);
+          m.Finish();
+          rect = true;
+        } else {
+          v = item.as<std::vector<int>>();
+        }
+      } catch (const YAML::Exception&) {
+        top.Fail(item, name, "item " + std::to_string(k) + ": integers expected");
+      }
+      if ((rect && (v.size() != 4 || v[2] <= 0 || v[3] <= 0)) || (!rect && v.size() != 2)) {
+        top.Fail(item, name,
+                 "item " + std::to_string(k) + ": a point [u, v] or {rect: [x, y, w, h]}");
+      }
+      cs.areas.push_back(rect ? cv::Rect(v[0], v[1], v[2], v[3]) : cv::Rect(v[0], v[1], 1, 1));
+    }
+    out.push_back(std::move(cs));
+  }
+  return out;
+}
+
 std::string ColorClassesToYaml(const vision::ColorClasses& classes) {
   std::ostringstream out;
   out << kColorsHeader;

@@ -11,6 +11,7 @@
 
 #include "io/yaml_util.h"
 #include "vision/calibration.h"
+#include "vision/color_learning.h"
 #include "vision/colors.h"
 
 namespace sb::io {
@@ -50,6 +51,11 @@ vision::ColorClasses ParseColorClassesFile(const YAML::Node& root, const std::st
 
 /// Colour classes from an already parsed mapping (for embedding in other configs).
 vision::ColorClasses ParseColorClasses(StrictMap& map);
+
+/// Reads labelled sample pixels for `soccerbench colors`: per class name a list of
+/// points [u, v] and rectangles {rect: [x, y, w, h]} (pixels); throws ConfigError
+/// naming file, line and class.
+std::vector<vision::ClassSamples> LoadColorSamples(const std::string& path);
 
 /// The YAML text of a set of colour classes.
 std::string ColorClassesToYaml(const vision::ColorClasses& classes);

@@ -76,6 +76,8 @@ void AddRenderCommand(CLI::App& app, Handler* run);
 void AddCalibrateCommand(CLI::App& app, Handler* run);
 /// Adds `soccerbench detect`.
 void AddDetectCommand(CLI::App& app, Handler* run);
+/// `colors`: learn colour thresholds from labelled pixels.
+void AddColorsCommand(CLI::App& app, Handler* run);
 /// Adds `soccerbench match`.
 void AddMatchCommand(CLI::App& app, Handler* run);
 /// Adds `soccerbench scenario`.

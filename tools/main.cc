@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   sb::tools::AddRenderCommand(app, &run);
   sb::tools::AddCalibrateCommand(app, &run);
   sb::tools::AddDetectCommand(app, &run);
+  sb::tools::AddColorsCommand(app, &run);
   sb::tools::AddMatchCommand(app, &run);
   sb::tools::AddScenarioCommand(app, &run);
   sb::tools::AddBenchCommands(app, &run);

@@ -6,6 +6,7 @@ add_library(sb_vision
   scale_map.cc
   calibration.cc
   colors.cc
+  color_learning.cc
   ball_detector.cc
   robot_detector.cc
   pipeline.cc
