@@ -1,5 +1,6 @@
 add_library(sb_common
   angle.cc
+  landmarks.cc
   rng.cc
   stats.cc
   world_state.cc

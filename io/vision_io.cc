@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "common/landmarks.h"
+
 namespace sb::io {
 namespace {
 
@@ -42,26 +44,54 @@ void EmitList(YAML::Emitter& out, const std::string& key, const std::vector<doub
 
 }  // namespace
 
-PointFile LoadPointFile(const std::string& path) {
-  return ParsePointFile(LoadYamlFile(path), path);
+PointFile LoadPointFile(const std::string& path, const FieldGeometry& field) {
+  return ParsePointFile(LoadYamlFile(path), path, field);
 }
 
-PointFile ParsePointFile(const YAML::Node& root, const std::string& path) {
+PointFile ParsePointFile(const YAML::Node& root, const std::string& path,
+                         const FieldGeometry& field) {
   StrictMap top(root, path);
   PointFile out;
+  std::vector<NamedLandmark> landmarks;  // built on the first name
   if (top.Has("image_size")) out.image_size = ReadSize(top, "image_size");
   const YAML::Node list = top.Raw("points");
   if (!list || !list.IsSequence() || list.size() == 0) {
-    top.Fail(list ? list : YAML::Node(), "points", "must be a non-empty list of {u, v, x, y[, z]}");
+    top.Fail(list ? list : YAML::Node(), "points",
+             "must be a non-empty list of {u, v, x, y[, z]} or {u, v, name}");
   }
   for (std::size_t i = 0; i < list.size(); ++i) {
     StrictMap p(list[i], path, "points[" + std::to_string(i) + "]");
     vision::PointPair pp;
     p.Require("u", &pp.u);
     p.Require("v", &pp.v);
-    p.Require("x", &pp.x);
-    p.Require("y", &pp.y);
-    p.Get("z", &pp.z);
+    if (p.Has("name")) {
+      // A named landmark: the world point comes from the table, never from the file too.
+      for (const char* key : {"x", "y", "z"}) {
+        if (p.Has(key)) {
+          p.Fail(list[i][key], key, "given with name: a named landmark takes no coordinates");
+        }
+      }
+      std::string name;
+      p.Get("name", &name);
+      if (landmarks.empty()) landmarks = FieldLandmarks(field);
+      const NamedLandmark* l = FindLandmark(landmarks, name);
+      if (!l) {
+        std::string close;
+        for (const std::string& n : CloseLandmarkNames(landmarks, name)) {
+          close += (close.empty() ? "" : ", ") + n;
+        }
+        p.Fail(list[i]["name"], "name",
+               "'" + name + "' is not a landmark (close: " + close +
+                   "; `soccerbench calibrate --list-landmarks` lists all)");
+      }
+      pp.x = l->point.x;
+      pp.y = l->point.y;
+      pp.z = l->point.z;
+    } else {
+      p.Require("x", &pp.x);
+      p.Require("y", &pp.y);
+      p.Get("z", &pp.z);
+    }
     const std::pair<const char*, double> fields[] = {
         {"u", pp.u}, {"v", pp.v}, {"x", pp.x}, {"y", pp.y}, {"z", pp.z}};
     for (const auto& [key, value] : fields) {

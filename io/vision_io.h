@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "common/field.h"
 #include "io/yaml_util.h"
 #include "vision/calibration.h"
 #include "vision/colors.h"
@@ -16,16 +17,19 @@
 namespace sb::io {
 
 /// Contents of a points file: `points: [{u, v, x, y[, z]}, ...]` (pixels, metres)
-/// and optionally `image_size: [w, h]`.
+/// and optionally `image_size: [w, h]`. An entry may name a landmark instead of its
+/// world point: `{name: goal_post_top_left, u, v}` (common/landmarks.h).
 struct PointFile {
   std::vector<vision::PointPair> points;  ///< correspondences
   std::optional<cv::Size> image_size;     ///< when the file gives one
 };
 
-/// Reads a points file; throws ConfigError.
-PointFile LoadPointFile(const std::string& path);
+/// Reads a points file, landmark names resolved on `field`; throws ConfigError
+/// (an unknown name is refused naming the close ones).
+PointFile LoadPointFile(const std::string& path, const FieldGeometry& field = {});
 /// Reads a parsed points document; `path` names it in messages.
-PointFile ParsePointFile(const YAML::Node& root, const std::string& path);
+PointFile ParsePointFile(const YAML::Node& root, const std::string& path,
+                         const FieldGeometry& field = {});
 
 /// Writes a points file atomically.
 void SavePointFile(const std::string& path, const PointFile& file);

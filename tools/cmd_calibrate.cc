@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/landmarks.h"
 #include "io/files.h"
 #include "io/vision_io.h"
 #include "tools/commands.h"
@@ -35,19 +36,37 @@ void AddCalibrateCommand(CLI::App& app, Handler* run) {
   struct Options {
     std::string points, image_size, out;
     vision::CalibModel model = vision::CalibModel::kCamera;
+    bool list_landmarks = false;  // read through count(): the callback runs before it is set
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
       "calibrate", "Fit an image->world calibration to point pairs and print its residual");
+  auto* list = cmd->add_flag("--list-landmarks", o->list_landmarks,
+                             "print the landmark names a points file may use, with x y z (m)");
   cmd->add_option("--points", o->points,
-                  "YAML file: points: [{u: px, v: px, x: m, y: m, z: m (optional)}, ...]")
-      ->required();
+                  "YAML file: points: [{u: px, v: px, x: m, y: m, z: m (optional)} or "
+                  "{u: px, v: px, name: landmark}, ...]")
+      ->excludes(list);
   AddChoiceOption(cmd, "--model", &o->model, "bilinear (the paper's eq. (2)), homography or camera")
-      ->required();
+      ->excludes(list);
   cmd->add_option("--image-size", o->image_size,
                   "WIDTHxHEIGHT (default: the points file's image_size, else 640x480)");
-  cmd->add_option("--out", o->out, "calibration YAML to write")->required();
-  cmd->callback([o, run] {
+  cmd->add_option("--out", o->out, "calibration YAML to write")->excludes(list);
+  cmd->callback([o, run, cmd] {
+    if (cmd->count("--list-landmarks") > 0) {
+      *run = [] {
+        for (const NamedLandmark& l : FieldLandmarks(FieldGeometry{})) {
+          std::printf("%-40s %8.4f %8.4f %8.4f\n", l.name.c_str(), l.point.x, l.point.y, l.point.z);
+        }
+        return 0;
+      };
+      return;
+    }
+    for (const char* required : {"--points", "--model", "--out"}) {
+      if (cmd->count(required) == 0) {
+        throw CLI::RequiredError(required);
+      }
+    }
     *run = [o] {
       io::CheckOutputPath("--out", o->out, {o->points});
       const io::PointFile pf = io::LoadPointFile(o->points);

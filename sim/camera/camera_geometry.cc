@@ -6,6 +6,7 @@
 #include <string>
 
 #include "common/angle.h"
+#include "common/landmarks.h"
 
 namespace sb::camera {
 namespace internal {
@@ -215,27 +216,8 @@ cv::Point2d ProjectPoint(const CameraModel& model, const Vec3& world) {
 
 std::vector<Vec3> LandmarkPoints(const FieldGeometry& f) {
   std::vector<Vec3> pts;
-  const double hl = f.HalfLength(), hw = f.HalfWidth(), hg = f.HalfGoal();
-  const double c = f.corner_m, h = f.wall_height_m, r = f.center_circle_radius_m;
-  const double ad = f.goal_area_depth_m, aw = 0.5 * f.goal_area_width_m;
-  pts.push_back({0, 0, 0});      // centre spot
-  for (int k = 0; k < 8; ++k) {  // centre circle every 45 deg (includes the centre-line crossings)
-    const double a = k * kPi / 4.0;
-    pts.push_back({r * std::cos(a), r * std::sin(a), 0});
-  }
-  for (double sy : {-1.0, 1.0}) pts.push_back({0, sy * hw, 0});  // centre line meets the walls
-  for (double sx : {-1.0, 1.0}) {
-    for (double sy : {-1.0, 1.0}) {
-      pts.push_back({sx * hl, sy * hg, 0});                     // goal post, floor
-      pts.push_back({sx * hl, sy * hg, h});                     // goal post, wall top
-      pts.push_back({sx * (hl + f.goal_depth_m), sy * hg, 0});  // goal back corner
-      pts.push_back({sx * hl, sy * aw, 0});                     // goal area meets goal line
-      pts.push_back({sx * (hl - ad), sy * aw, 0});              // goal area corner
-      pts.push_back({sx * hl, sy * (hw - c), 0});               // corner triangle vertices
-      pts.push_back({sx * (hl - c), sy * hw, 0});
-      pts.push_back({sx * hl, sy * (hw - c), h});
-      pts.push_back({sx * (hl - c), sy * hw, h});
-    }
+  for (const NamedLandmark& l : FieldLandmarks(f)) {
+    if (l.calibration_target) pts.push_back(l.point);
   }
   return pts;
 }

@@ -85,7 +85,8 @@ struct CalibrationPoint {
   double x = 0, y = 0, z = 0;  ///< world, metres
 };
 
-/// The world points CalibrationTargets() projects (all of them, visible or not).
+/// The world points CalibrationTargets() projects (all of them, visible or not): the
+/// calibration targets of FieldLandmarks(), in its order.
 std::vector<Vec3> LandmarkPoints(const FieldGeometry& field);
 
 /// Pixel of a world point under `model` (the Renderer's projection, free

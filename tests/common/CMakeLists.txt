@@ -1,1 +1,1 @@
-sb_add_test(common_test SOURCES angle_test.cc world_state_test.cc rng_test.cc LIBS sb::common LABELS common)
+sb_add_test(common_test SOURCES angle_test.cc world_state_test.cc rng_test.cc landmarks_test.cc LIBS sb::common LABELS common)

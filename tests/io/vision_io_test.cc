@@ -118,5 +118,50 @@ TEST_F(VisionIoTest, PointFileRoundTripAndErrors) {
                ConfigError);
 }
 
+// Expects ConfigError whose message contains every one of `parts`.
+void ExpectError(const std::string& path, const std::vector<std::string>& parts) {
+  try {
+    LoadPointFile(path);
+    ADD_FAILURE() << path << " was accepted";
+  } catch (const ConfigError& e) {
+    for (const std::string& part : parts) {
+      EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST_F(VisionIoTest, PointFileNamedLandmarks) {
+  const PointFile f =
+      LoadPointFile(Write("n.yaml",
+                          "points:\n"
+                          "  - {name: field_corner_top_left, u: 10, v: 20}\n"
+                          "  - {name: goal_post_bottom_right_wall_top, u: 30, v: 40}\n"
+                          "  - {u: 50, v: 60, x: 0.1, y: -0.2}\n"));
+  ASSERT_EQ(f.points.size(), 3u);
+  EXPECT_DOUBLE_EQ(f.points[0].x, -0.75);
+  EXPECT_DOUBLE_EQ(f.points[0].y, 0.65);
+  EXPECT_DOUBLE_EQ(f.points[0].z, 0.0);
+  EXPECT_DOUBLE_EQ(f.points[0].u, 10);
+  EXPECT_DOUBLE_EQ(f.points[1].x, 0.75);
+  EXPECT_DOUBLE_EQ(f.points[1].y, -0.20);
+  EXPECT_DOUBLE_EQ(f.points[1].z, 0.05);
+  EXPECT_DOUBLE_EQ(f.points[2].y, -0.2);
+  // Names resolve on the field given (a bigger pitch moves the corner).
+  FieldGeometry big;
+  big.length_m = 2.2;
+  EXPECT_DOUBLE_EQ(LoadPointFile((dir_ / "n.yaml").string(), big).points[0].x, -1.1);
+
+  ExpectError(Write("u.yaml",
+                    "points:\n  - {u: 1, v: 2, x: 0, y: 0}\n"
+                    "  - {name: goal_post_top_lft, u: 1, v: 2}\n"),
+              {"u.yaml:3", "points[1].name", "goal_post_top_lft", "goal_post_top_left"});
+  ExpectError(Write("a.yaml", "points:\n  - {name: centre_spot, u: 1, v: 2, x: 0.1}\n"),
+              {"a.yaml:2", "points[0].x", "named landmark"});
+  ExpectError(Write("b.yaml", "points:\n  - {name: centre_spot, u: 1, v: 2, z: 0}\n"),
+              {"b.yaml:2", "points[0].z"});
+  ExpectError(Write("c.yaml", "points:\n  - {name: centre_spot, v: 2}\n"),
+              {"c.yaml:2", "points[0].u", "missing"});
+}
+
 }  // namespace
 }  // namespace sb::io
