@@ -258,6 +258,7 @@ struct MatchRunner::Impl {
   bool sensed = false;
   FrameInfo info;
   cv::Mat overlay;
+  cv::Mat raw;  // the camera frame as the vision saw it (only when want_frames)
   controller::Observation obs;
   Commands cmds{};
   Estimates est;
@@ -274,6 +275,7 @@ void MatchRunner::Impl::Sense() {
 
   // 1. Measure: a camera frame through the vision pipeline, or noisy truth.
   overlay.release();
+  raw.release();
   std::optional<vision::Detections> det;
   if (vision_mode) {
     std::optional<cv::Point2d> hint;
@@ -302,6 +304,7 @@ void MatchRunner::Impl::Sense() {
         if (det->robots[i].found) info.robots_measured[i] = det->robots[i].pose;
       }
       if (want_frames) {
+        raw = frame.bgr.clone();  // the renderer may reuse its buffer
         overlay = frame.bgr.clone();
         vis->pipeline.DrawOverlay(overlay, *det);
       }
@@ -459,6 +462,7 @@ PeriodEvents MatchRunner::Impl::Advance() {
         }
       }
       info.frame = &overlay;
+      info.raw_frame = &raw;
     }
     observer->OnFrame(info);
   }

@@ -30,6 +30,7 @@ struct FrameInfo {
   std::array<WheelCommand, kNumRobots> commands{};  ///< commands issued this frame
   const cv::Mat* frame = nullptr;                   ///< camera frame with overlay (vision
                                                     ///< mode, only when WantsFrames())
+  const cv::Mat* raw_frame = nullptr;               ///< the same frame without overlay (as `frame`)
 };
 
 /// Receives the loop's frames and events; every method is optional.

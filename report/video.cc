@@ -100,4 +100,50 @@ void VideoRecorder::Close() {
   io::CommitTemp(tmp_, path_);
 }
 
+RawVideoRecorder::RawVideoRecorder(const std::string& path, cv::Size size, RawCodec codec,
+                                   double fps)
+    : path_(path), tmp_(io::TempPathFor(path)), size_(size) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  if (ext != ".avi" && ext != ".mkv") {
+    throw io::ConfigError(path + ": --record-raw needs a .avi or .mkv file name");
+  }
+  if (size.area() == 0) throw io::ConfigError(path + ": --record-raw needs --mode vision");
+  const int fourcc = codec == RawCodec::kHuffyuv ? cv::VideoWriter::fourcc('H', 'F', 'Y', 'U')
+                     : codec == RawCodec::kFfv1  ? cv::VideoWriter::fourcc('F', 'F', 'V', '1')
+                                                 : cv::VideoWriter::fourcc('M', 'J', 'P', 'G');
+  try {
+    writer_.open(tmp_, cv::CAP_FFMPEG, fourcc, fps, size_, true);
+  } catch (const cv::Exception& e) {
+    throw io::ConfigError(path + ": cannot open the video writer: " + e.what());
+  }
+  if (!writer_.isOpened()) {
+    std::remove(tmp_.c_str());
+    throw io::ConfigError(path + ": this OpenCV build cannot write " + ChoiceName(codec) + " in " +
+                          ext + " (no ffmpeg videoio backend?)");
+  }
+}
+
+RawVideoRecorder::~RawVideoRecorder() {
+  if (!closed_) {
+    writer_.release();
+    std::remove(tmp_.c_str());
+  }
+}
+
+void RawVideoRecorder::OnFrame(const FrameInfo& info) {
+  if (info.raw_frame && !info.raw_frame->empty()) {
+    writer_.write(*info.raw_frame);
+  } else {
+    writer_.write(cv::Mat(size_, CV_8UC3, cv::Scalar(0, 0, 0)));  // dropped: black
+  }
+  ++frames_;
+}
+
+void RawVideoRecorder::Close() {
+  if (closed_) return;
+  writer_.release();
+  closed_ = true;
+  io::CommitTemp(tmp_, path_);
+}
+
 }  // namespace sb::report

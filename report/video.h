@@ -7,6 +7,7 @@
 
 #include <opencv2/videoio.hpp>
 
+#include "common/choice.h"
 #include "common/field.h"
 #include "match/observer.h"
 #include "report/trajectory.h"
@@ -54,4 +55,49 @@ class VideoRecorder : public match::MatchObserver {
   double t0_s_ = -1e300, t1_s_ = 1e300;
 };
 
+/// Codecs for the raw camera video.
+enum class RawCodec {
+  kHuffyuv,  ///< HuffYUV RGB, lossless and quick to decode (the default)
+  kFfv1,     ///< FFV1, lossless, 20% smaller, 5x slower to decode
+  kMjpg,     ///< Motion JPEG, lossy with 4:2:0 chroma (what cheap cameras give)
+};
+
+/// Records the camera frames as the vision saw them (no overlay), one video frame per
+/// control frame, so frame k of the video is row k of the `--log` trajectory CSV; a
+/// dropped frame is written black. Vision mode only.
+class RawVideoRecorder : public match::MatchObserver {
+ public:
+  /// Opens `path` (.avi or .mkv; written to a temporary, renamed by Close()). Throws
+  /// ConfigError when the container / codec is not available.
+  RawVideoRecorder(const std::string& path, cv::Size size, RawCodec codec, double fps);
+  ~RawVideoRecorder() override;
+  RawVideoRecorder(const RawVideoRecorder&) = delete;
+  RawVideoRecorder& operator=(const RawVideoRecorder&) = delete;
+
+  /// Wants the camera frames.
+  bool WantsFrames() const override { return true; }
+  /// Writes one frame.
+  void OnFrame(const FrameInfo& info) override;
+  /// Finishes the file and moves it into place.
+  void Close();
+  /// Frames written.
+  int frames() const { return frames_; }
+
+ private:
+  std::string path_, tmp_;
+  cv::Size size_;
+  cv::VideoWriter writer_;
+  int frames_ = 0;
+  bool closed_ = false;
+};
+
 }  // namespace sb::report
+
+/// Names of the raw video codecs ("huffyuv", "ffv1", "mjpg").
+template <>
+struct sb::ChoiceTable<sb::report::RawCodec> {
+  static constexpr std::array<std::pair<report::RawCodec, const char*>, 3> kNames{
+      {{report::RawCodec::kHuffyuv, "huffyuv"},
+       {report::RawCodec::kFfv1, "ffv1"},
+       {report::RawCodec::kMjpg, "mjpg"}}};
+};

@@ -4,6 +4,7 @@ add_executable(soccerbench
   cmd_render.cc
   cmd_calibrate.cc
   cmd_detect.cc
+  detect_video.cc
   cmd_match.cc
   cmd_scenario.cc
   cmd_bench.cc

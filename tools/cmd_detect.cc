@@ -1,5 +1,7 @@
 // `soccerbench detect`: runs the vision pipeline over image files in order
-// (so the dynamic windows carry from frame to frame) and prints detections.
+// (so the dynamic windows carry from frame to frame) and prints detections;
+// with --video, tracks a video or image sequence (tools/detect_video.cc).
+#include <unistd.h>
 #include <opencv2/imgcodecs.hpp>
 
 #include <cmath>
@@ -17,6 +19,7 @@
 #include "io/vision_io.h"
 #include "io/yaml_util.h"
 #include "tools/commands.h"
+#include "tools/detect_video.h"
 #include "vision/pipeline.h"
 
 namespace sb::tools {
@@ -67,6 +70,8 @@ void AddDetectCommand(CLI::App& app, Handler* run) {
     double period_s = 0.035;
     double vmax_mps = 4.0;
     std::vector<std::string> images;
+    DetectVideoOptions video;
+    int frames = 0;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
@@ -76,13 +81,57 @@ void AddDetectCommand(CLI::App& app, Handler* run) {
                   "colour classes YAML (default: built-in, config/colors.yaml)");
   cmd->add_flag("--json", o->json, "print one JSON array, one object per image");
   cmd->add_option("--overlay", o->overlay,
-                  "directory to write each frame with windows, detections and ids drawn on it");
-  cmd->add_option("--period", o->period_s, "seconds between images (T of eq. (3))")
-      ->check(Within(1e-4, 10.0));
+                  "directory to write each frame with windows, detections and ids drawn on it "
+                  "(with --video: one .avi)");
+  auto* period = cmd->add_option("--period", o->period_s,
+                                 "seconds between images (T of eq. (3); --video: default 1/fps)")
+                     ->check(Within(1e-4, 10.0));
+  auto* video = cmd->add_option("--video", o->video.video,
+                                "track a video file, or a glob of PNG/JPEG files in name order "
+                                "('frames/*.png'); one CSV row per frame");
+  cmd->add_option("--start", o->video.start_s,
+                  "--video: first frame at this time in seconds (rounded to a frame; default 0)")
+      ->check(Within(0.0, 1e7))
+      ->needs(video);
+  auto* frames = cmd->add_option("--frames", o->frames, "--video: at most this many frames")
+                     ->check(Within(1, 1000000000))
+                     ->needs(video);
+  cmd->add_option("--csv", o->video.csv, "--video: per-frame CSV to write")->needs(video);
+  AddChoiceOption(cmd, "--predictor", &o->video.predictor,
+                  "--video: ball filter that places the search window")
+      ->needs(video);
   cmd->add_option("--vmax", o->vmax_mps, "fastest ball speed in m/s (v_max of eq. (3))")
       ->check(Within(0.01, 100.0));
-  cmd->add_option("images", o->images, "PNG/JPEG images")->required();
-  cmd->callback([o, run] {
+  auto* images = cmd->add_option("images", o->images, "PNG/JPEG images")->excludes(video);
+  auto* json = cmd->get_option("--json");
+  cmd->callback([o, run, period, frames, video, images, json] {
+    if (video->count() == 0 && images->count() == 0) {
+      throw CLI::RequiredError("images (or --video)");
+    }
+    if (video->count() > 0) {
+      if (json->count() > 0) throw CLI::ValidationError("--json", "not with --video (use --csv)");
+      *run = [o, period, frames] {
+        DetectVideoOptions v = o->video;
+        if (!o->colors.empty()) v.other_inputs = {o->colors};
+        v.overlay = o->overlay;
+        v.progress = ::isatty(2) != 0;
+        if (period->count() > 0) v.period_s = o->period_s;
+        if (frames->count() > 0) v.frames = o->frames;
+        const vision::Calibration calib = io::LoadCalibration(o->calib);
+        vision::VisionConfig config;
+        if (!o->colors.empty()) config.colors = io::LoadColorClasses(o->colors);
+        config.ball_vmax_mps = o->vmax_mps;
+        const DetectVideoSummary s = DetectVideo(v, config, calib);
+        const double fps = s.tracking_s > 0 ? s.frames / s.tracking_s : 0.0;
+        std::fprintf(stderr,
+                     "detect --video: %d frames from %d, ball found %.2f %%, robots found "
+                     "%.2f %% of 6, tracking %.0f frames/s (%.3f ms/frame, decoding excluded)\n",
+                     s.frames, s.first_frame, 100.0 * s.ball_found / s.frames,
+                     100.0 * s.robots_found / (6.0 * s.frames), fps, 1e3 * s.tracking_s / s.frames);
+        return 0;
+      };
+      return;
+    }
     *run = [o] {
       const vision::Calibration calib = io::LoadCalibration(o->calib);
       vision::VisionConfig config;

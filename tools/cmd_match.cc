@@ -25,7 +25,8 @@ struct MatchArgs {
   match::MatchOptions opt;  // defaults, overwritten by the options given
   std::uint64_t seed = 1;
   bool json = false, rule_stats = false, check_invariants = false;
-  std::string log, plot, record, config, plot_range, record_range;
+  std::string log, plot, record, record_raw, config, plot_range, record_range;
+  report::RawCodec raw_codec = report::RawCodec::kHuffyuv;
 };
 
 // "t0:t1" in seconds; the whole match when empty.
@@ -67,6 +68,10 @@ void AddMatchCommand(CLI::App& app, Handler* run) {
   c->add_option("--plot-range", a->plot_range, "plot only t0:t1 seconds");
   c->add_option("--record", a->record, "video of the frames with overlay (.avi MJPG, .mp4)");
   c->add_option("--record-range", a->record_range, "record only t0:t1 seconds");
+  c->add_option("--record-raw", a->record_raw,
+                "video of the raw camera frames, no overlay (.avi/.mkv; vision mode): frame k "
+                "is row k of --log");
+  AddChoiceOption(c, "--raw-codec", &a->raw_codec, "codec of --record-raw");
   c->add_option("--config", a->config, "YAML match config (scenario schema, no expect)");
   auto ctl = std::make_shared<ControllerArgs>();
   AddControllerOptions(c, ctl.get());
@@ -103,7 +108,14 @@ void AddMatchCommand(CLI::App& app, Handler* run) {
       io::CheckOutputPath("--log", a->log, inputs);
       io::CheckOutputPath("--plot", a->plot, inputs, /*image=*/true);
       io::CheckOutputPath("--record", a->record, inputs);
-      io::CheckDistinctOutputs({{"--log", a->log}, {"--plot", a->plot}, {"--record", a->record}});
+      io::CheckOutputPath("--record-raw", a->record_raw, inputs);
+      io::CheckDistinctOutputs({{"--log", a->log},
+                                {"--plot", a->plot},
+                                {"--record", a->record},
+                                {"--record-raw", a->record_raw}});
+      if (!a->record_raw.empty() && opt.mode != match::Mode::kVision) {
+        throw io::ConfigError("--record-raw " + a->record_raw + ": needs --mode vision");
+      }
       const auto [t0, t1] = ParseRange(a->plot_range, "--plot-range");
       const auto [r0, r1] = ParseRange(a->record_range, "--record-range");
       match::ObserverList observers;
@@ -124,11 +136,19 @@ void AddMatchCommand(CLI::App& app, Handler* run) {
         video->SetTimeRange(r0, r1);
         observers.Add(video.get());
       }
+      std::unique_ptr<report::RawVideoRecorder> raw;
+      if (!a->record_raw.empty()) {
+        raw = std::make_unique<report::RawVideoRecorder>(
+            a->record_raw, cv::Size(cfg.camera.model.width_px, cfg.camera.model.height_px),
+            a->raw_codec, 1000.0 / opt.period_ms);
+        observers.Add(raw.get());
+      }
       io::Record rec;
       rec.run = io::RunJson(opt, seed, 1, config_hash);
       rec.result = match::RunMatch(cfg, seed, observers.empty() ? nullptr : &observers);
       const match::MatchResult& r = rec.result;
       if (video) video->Close();
+      if (raw) raw->Close();
       if (traj && !a->log.empty()) report::WriteTrajectoryCsv(a->log, *traj);
       if (traj && !a->plot.empty()) {
         const std::string title = std::string("yellow ") + ChoiceName(opt.yellow_controller) + " " +

@@ -19,7 +19,7 @@ endif()
 if(TARGET soccerbench)
   sb_add_test(vision_cli_test
     SOURCES cli_test.cc
-    LIBS sb::io sb_vision_testing nlohmann_json::nlohmann_json OpenCV::imgcodecs
+    LIBS sb::io sb_vision_testing nlohmann_json::nlohmann_json OpenCV::imgcodecs OpenCV::videoio
     LABELS vision)
   target_compile_definitions(vision_cli_test PRIVATE SB_SOCCERBENCH="$<TARGET_FILE:soccerbench>")
   add_dependencies(vision_cli_test soccerbench)

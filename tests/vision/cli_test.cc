@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
 
 #include <cstdlib>
 #include <filesystem>
@@ -13,6 +14,7 @@
 
 #include "io/vision_io.h"
 #include "tests/cli_fixture.h"
+#include "tests/csv_table.h"
 #include "tests/vision/synthetic.h"
 
 namespace sb::vision {
@@ -90,6 +92,94 @@ TEST_F(CliTest, BadInputsExitTwoNamingTheFile) {
                 &out, &err),
             2);
   EXPECT_NE(err.find("nope.yaml"), std::string::npos) << err;
+}
+
+// A rolling ball hidden for 5 frames: the CSV's predicted ball follows it through the
+// gap and, back in view, it is found in the predictor's window (a window on its last
+// detection would have missed it: it moved 26 cm).
+TEST_F(CliTest, VideoGlobTracksThroughAGapWithThePredictor) {
+  const Calibration truth = testing::TrueCamera(2.0, 0.0, 0.0, 0.0);
+  io::SaveCalibration(P("calib.yaml"), truth);
+  const double period = 0.035, speed = 1.5;
+  auto ball_at = [&](int k) { return Vec2{-0.5 + speed * period * k, 0.1}; };
+  const Pose2 robot{0.3, -0.2, 1.0};
+  const int n = 22;
+  fs::create_directory(P("frames"));
+  for (int k = 0; k < n; ++k) {
+    testing::Scene scene{std::nullopt, {{RobotId{TeamColor::kBlue, 1}, robot}}, {}};
+    if (k < 10 || k >= 15) scene.ball = ball_at(k);
+    char name[32];
+    std::snprintf(name, sizeof name, "f%03d.png", k);
+    ASSERT_TRUE(cv::imwrite(P("frames/" + std::string(name)), testing::Draw(truth, scene)));
+  }
+  std::string out, err;
+  // --start 0.07 s skips two frames; --frames caps the rest.
+  ASSERT_EQ(Run("detect --calib " + P("calib.yaml") + " --video '" + P("frames/f*.png") +
+                    "' --period 0.035 --start 0.07 --frames 19 --csv " + P("t.csv"),
+                &out, &err),
+            0)
+      << err;
+  EXPECT_NE(err.find("19 frames from 2"), std::string::npos) << err;
+  EXPECT_NE(err.find("frames/s"), std::string::npos) << err;
+  const auto rows = sb::testing::ReadCsv(P("t.csv"));
+  ASSERT_EQ(rows.size(), 19u);
+  for (const auto& row : rows) {
+    const int k = std::stoi(row.at("frame"));
+    EXPECT_NEAR(sb::testing::Num(row, "time_s"), k * period, 1e-9);
+    const bool visible = k < 10 || k >= 15;
+    ASSERT_EQ(row.at("ball_found"), visible ? "1" : "0") << "frame " << k;
+    if (visible) {
+      EXPECT_NEAR(sb::testing::Num(row, "ball_x"), ball_at(k).x, 0.002) << k;
+      EXPECT_NEAR(sb::testing::Num(row, "ball_y"), ball_at(k).y, 0.002) << k;
+    }
+    if (k == 15) {
+      EXPECT_EQ(row.at("ball_full_frame"), "0") << "not found in the predicted window";
+    }
+    if (k >= 5) {
+      // Once it has a velocity. It rolls with 0.3 m/s^2 deceleration; the drawn ball
+      // does not (7 mm over the gap).
+      EXPECT_NEAR(sb::testing::Num(row, "pred_x"), ball_at(k).x, 0.02) << k;
+      EXPECT_NEAR(sb::testing::Num(row, "pred_y"), ball_at(k).y, 0.005) << k;
+    } else if (k == 2) {
+      EXPECT_EQ(row.at("pred_x"), "");  // nothing measured yet
+    }
+    EXPECT_EQ(row.at("blue1_found"), "1");
+    EXPECT_NEAR(sb::testing::Num(row, "blue1_x"), robot.x, 0.002);
+    EXPECT_NEAR(sb::testing::Num(row, "blue1_theta"), robot.theta, 0.03);
+    EXPECT_EQ(row.at("yellow0_found"), "0");
+    EXPECT_EQ(row.at("yellow0_x"), "");
+  }
+  // The g-h filter through the same choice table.
+  ASSERT_EQ(Run("detect --calib " + P("calib.yaml") + " --video '" + P("frames/f*.png") +
+                    "' --predictor gh --csv " + P("g.csv"),
+                &out, &err),
+            0)
+      << err;
+  EXPECT_EQ(sb::testing::ReadCsv(P("g.csv")).size(), static_cast<std::size_t>(n));
+  EXPECT_EQ(Run("detect --calib " + P("calib.yaml") + " --video '" + P("frames/f*.png") +
+                    "' --predictor alphabeta",
+                &out, &err),
+            2);
+  EXPECT_NE(err.find("--predictor"), std::string::npos) << err;
+}
+
+TEST_F(CliTest, VideoFileOfTheWrongSizeIsRefusedWithNoOutput) {
+  io::SaveCalibration(P("calib.yaml"), testing::TrueCamera());
+  {
+    cv::VideoWriter w(P("small.avi"), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 25.0,
+                      cv::Size(320, 240), true);
+    ASSERT_TRUE(w.isOpened());
+    for (int k = 0; k < 3; ++k) w.write(cv::Mat(240, 320, CV_8UC3, cv::Scalar(0, 0, 0)));
+  }
+  std::string out, err;
+  EXPECT_EQ(Run("detect --calib " + P("calib.yaml") + " --video " + P("small.avi") + " --csv " +
+                    P("o.csv") + " --overlay " + P("o.avi"),
+                &out, &err),
+            2);
+  EXPECT_NE(err.find("small.avi: frame 0 is 320x240"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(P("o.csv")));
+  EXPECT_FALSE(fs::exists(P("o.avi")));
+  EXPECT_EQ(FileCount(), 2);  // calib.yaml and small.avi: no temporary left
 }
 
 }  // namespace
