@@ -19,3 +19,14 @@ add_test(NAME tools.bad_input_doc
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/bad_input.py check-doc
                  ${PROJECT_SOURCE_DIR}/docs/RELIABILITY.md)
 set_tests_properties(tools.bad_input_doc PROPERTIES LABELS tools)
+
+# Against the renderer's ground truth: detect --video on a recorded match, and a
+# calibration from named landmarks on a tilted, distorted frame.
+if(SB_WITH_OSMESA)
+  sb_add_test(tools_video_test
+    SOURCES video_truth_test.cc
+    LIBS sb::io nlohmann_json::nlohmann_json OpenCV::videoio
+    LABELS tools)
+  target_compile_definitions(tools_video_test PRIVATE SB_SOCCERBENCH="$<TARGET_FILE:soccerbench>")
+  add_dependencies(tools_video_test soccerbench)
+endif()
