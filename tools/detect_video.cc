@@ -189,8 +189,9 @@ DetectVideoSummary DetectVideo(const DetectVideoOptions& o, vision::VisionConfig
       predict::MakeBallPredictor(o.predictor, pc);
 
   // --start in seconds, rounded to the nearest frame.
-  const int first = static_cast<int>(std::llround(o.start_s / period_s));
-  if (!source.Skip(first)) {
+  const double first_frame = std::round(o.start_s / period_s);
+  const int first = static_cast<int>(std::min(first_frame, 2e9));
+  if (first_frame > 2e9 || !source.Skip(first)) {
     throw io::ConfigError("--start " + Short(o.start_s) + ": past the end of " + o.video);
   }
 
@@ -263,11 +264,18 @@ DetectVideoSummary DetectVideo(const DetectVideoOptions& o, vision::VisionConfig
     throw io::ConfigError("--video " + o.video + ": no frame could be decoded" +
                           (first > 0 ? " after --start " + Short(o.start_s) : std::string()));
   }
-  if (writer.isOpened()) {
-    writer.release();
-    overlay_file->Commit();
+  // Both outputs complete in their temporaries before either is renamed into place.
+  std::unique_ptr<TempFile> csv_file;
+  if (!o.csv.empty()) {
+    csv_file = std::make_unique<TempFile>(o.csv);
+    std::ofstream out(csv_file->tmp, std::ios::binary);
+    out << csv.str();
+    out.flush();
+    if (!out) throw io::ConfigError("--csv " + o.csv + ": write failed");
   }
-  if (!o.csv.empty()) io::WriteFileAtomic(o.csv, csv.str());
+  if (writer.isOpened()) writer.release();
+  if (overlay_file) overlay_file->Commit();
+  if (csv_file) csv_file->Commit();
   return sum;
 }
 
