@@ -6,9 +6,11 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
+#include <array>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -92,6 +94,23 @@ TEST_F(CliTest, BadInputsExitTwoNamingTheFile) {
                 &out, &err),
             2);
   EXPECT_NE(err.find("nope.yaml"), std::string::npos) << err;
+}
+
+TEST_F(CliTest, CalibrateListsTheLandmarks) {
+  std::string out, err;
+  ASSERT_EQ(Run("calibrate --list-landmarks", &out, &err), 0) << err;
+  std::istringstream lines(out);
+  std::map<std::string, std::array<double, 3>> table;
+  std::string name;
+  std::array<double, 3> p{};
+  while (lines >> name >> p[0] >> p[1] >> p[2]) table[name] = p;
+  EXPECT_EQ(table.size(), 61u);
+  EXPECT_EQ(table["goal_post_top_left_wall_top"], (std::array<double, 3>{-0.75, 0.2, 0.05}));
+  EXPECT_EQ(table["free_ball_bottom_right"], (std::array<double, 3>{0.375, -0.4, 0.0}));
+  EXPECT_EQ(Run("calibrate --list-landmarks --points " + P("p.yaml"), &out, &err), 2);
+  EXPECT_NE(err.find("--list-landmarks excludes --points"), std::string::npos) << err;
+  EXPECT_EQ(Run("calibrate --model camera --out " + P("c.yaml"), &out, &err), 2);
+  EXPECT_NE(err.find("--points is required"), std::string::npos) << err;
 }
 
 // A rolling ball hidden for 5 frames: the CSV's predicted ball follows it through the
