@@ -1,1 +1,1 @@
-sb_add_test(report_test SOURCES trajectory_test.cc interval_plot_test.cc ecdf_plot_test.cc LIBS sb::report LABELS report)
+sb_add_test(report_test SOURCES trajectory_test.cc interval_plot_test.cc ecdf_plot_test.cc video_test.cc LIBS sb::report LABELS report)
