@@ -65,11 +65,18 @@ TEST_F(VideoTruthTest, DetectVideoOnARecordedMatchMatchesTheTruth) {
   ASSERT_EQ(det.size(), truth.size()) << "one video frame per control frame";
 
   std::vector<double> ball_mm, robot_mm, heading_deg;
-  int ball_found = 0, robots_seen = 0, robots_found = 0, swaps = 0;
+  int ball_found = 0, robots_seen = 0, robots_found = 0, swaps = 0, unlike_live = 0;
   for (std::size_t k = 0; k < det.size(); ++k) {
     const auto& d = det[k];
     const auto& t = truth[k];
     ASSERT_EQ(std::stoul(d.at("frame")), k);
+    // The lossless video through the same tracking gives the live loop's ball (the
+    // log's meas_x/meas_y, printed to 1 um).
+    if ((d.at("ball_found") == "1") != !t.at("meas_x").empty() ||
+        (!t.at("meas_x").empty() && (std::abs(Num(d, "ball_x") - Num(t, "meas_x")) > 1.5e-6 ||
+                                     std::abs(Num(d, "ball_y") - Num(t, "meas_y")) > 1.5e-6))) {
+      ++unlike_live;
+    }
     if (d.at("ball_found") == "1") {
       ++ball_found;
       ball_mm.push_back(1e3 * std::hypot(Num(d, "ball_x") - Num(t, "ball_x"),
@@ -107,6 +114,7 @@ TEST_F(VideoTruthTest, DetectVideoOnARecordedMatchMatchesTheTruth) {
   EXPECT_LE(Rms(robot_mm), 3.0);
   EXPECT_LE(Rms(heading_deg), 2.0);
   EXPECT_EQ(swaps, 0);
+  EXPECT_EQ(unlike_live, 0) << "frames whose ball differs from the live match's";
 
   cv::VideoCapture overlay(P("overlay.avi"), cv::CAP_FFMPEG);
   ASSERT_TRUE(overlay.isOpened());
