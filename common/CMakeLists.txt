@@ -1,6 +1,7 @@
 add_library(sb_common
   angle.cc
   pattern.cc
+  landmarks.cc
   rng.cc
   stats.cc
   world_state.cc

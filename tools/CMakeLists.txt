@@ -5,6 +5,7 @@ add_executable(soccerbench
   cmd_calibrate.cc
   cmd_detect.cc
   cmd_colors.cc
+  detect_video.cc
   cmd_match.cc
   cmd_scenario.cc
   cmd_bench.cc
