@@ -158,7 +158,8 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
       ApplyControllerOptions(*ctl, o_home->count() > 0, o_away->count() > 0, &b.match);
       b.match.patterns = ApplyPatternOptions(*pat, b.match.patterns);
       match::Validate(b.match);
-      (void)match::BuildMatchConfig(b.match);  // patterns against the physics, before any match
+      // Patterns against the camera, vision and physics, before any match.
+      WithPatternFiles(*pat, [&] { return match::BuildMatchConfig(b.match); });
       std::vector<std::string> inputs = ControllerInputs(*ctl);
       inputs.push_back(a->config);
       for (const std::string& f : PatternInputs(*pat)) inputs.push_back(f);

@@ -104,7 +104,7 @@ void AddMatchCommand(CLI::App& app, Handler* run) {
       if (o_cal->count()) opt.calib_model = cli->calib_model;
       ApplyControllerOptions(*ctl, o_home->count() > 0, o_away->count() > 0, &opt);
       opt.patterns = ApplyPatternOptions(*pat, opt.patterns);
-      match::MatchConfig cfg = match::BuildMatchConfig(opt);
+      match::MatchConfig cfg = WithPatternFiles(*pat, [&] { return match::BuildMatchConfig(opt); });
       cfg.collect_rule_stats = a->rule_stats;
 
       std::vector<std::string> inputs = ControllerInputs(*ctl);

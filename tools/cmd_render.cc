@@ -124,7 +124,8 @@ int RunRender(const RenderOptions& o) {
   // The scene comes from the real loop (truth mode: no frames rendered on the way).
   options.mode = match::Mode::kTruth;
   options.patterns = ApplyPatternOptions(o.patterns, options.patterns);
-  match::MatchConfig config = match::BuildMatchConfig(options);
+  match::MatchConfig config =
+      WithPatternFiles(o.patterns, [&] { return match::BuildMatchConfig(options); });
   WorldState state = match::InitialWorld(config);
   if (o.time_s > 0) {
     config.options.duration_s = o.time_s;

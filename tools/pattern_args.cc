@@ -6,6 +6,8 @@
 
 namespace sb::tools {
 
+void ThrowPatternError(const std::string& message) { throw io::ConfigError(message); }
+
 void AddPatternOptions(CLI::App* app, PatternArgs* a) {
   app->add_option("--pattern", a->both,
                   "robot-top pattern YAML for both teams (config/patterns/*.yaml; default: "

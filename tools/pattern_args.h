@@ -12,6 +12,13 @@
 
 namespace sb::tools {
 
+/// A pattern refused for the run it is used in (ConfigError: exit 2).
+[[noreturn]] void ThrowPatternError(const std::string& message);
+/// Throws through ThrowPatternError (keeps io/ out of this header).
+struct PatternError {
+  [[noreturn]] explicit PatternError(const std::string& message) { ThrowPatternError(message); }
+};
+
 /// The parsed options.
 struct PatternArgs {
   std::string both, yellow, blue;
@@ -30,5 +37,25 @@ void AddPatternOptions(CLI::App* app, PatternArgs* args);
 /// io::ConfigError naming the file for a bad pattern file.
 std::array<RobotPattern, 2> ApplyPatternOptions(const PatternArgs& args,
                                                 std::array<RobotPattern, 2> base);
+
+/// Runs `build` (which checks the patterns against the camera, vision and physics);
+/// a refusal naming "patterns.yellow" / "patterns.blue" is rethrown as a ConfigError
+/// that starts with the option and file the pattern came from.
+template <typename F>
+auto WithPatternFiles(const PatternArgs& a, F build) -> decltype(build()) {
+  try {
+    return build();
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    const bool yellow = what.find("patterns.yellow") != std::string::npos;
+    const bool blue = what.find("patterns.blue") != std::string::npos;
+    std::string from;
+    if ((yellow || blue) && !a.both.empty()) from = "--pattern " + a.both;
+    if (yellow && !a.yellow.empty()) from = "--yellow-pattern " + a.yellow;
+    if (blue && !a.blue.empty()) from = "--blue-pattern " + a.blue;
+    if (from.empty()) throw;
+    throw PatternError(from + ": " + what);
+  }
+}
 
 }  // namespace sb::tools

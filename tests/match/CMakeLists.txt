@@ -45,3 +45,9 @@ if(NOT SB_WITH_OSMESA)
   set_tests_properties(match.nogl.vision_refused PROPERTIES LABELS "match"
                        PASS_REGULAR_EXPRESSION "built without OSMesa.*use --mode truth")
 endif()
+
+# Every pattern file through the loop against ground truth (needs the camera).
+if(SB_WITH_OSMESA)
+  sb_add_test(match_pattern_test SOURCES pattern_test.cc
+    LIBS sb::match sb::io sb::camera sb::vision LABELS "match;vision")
+endif()

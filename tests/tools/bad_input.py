@@ -60,6 +60,10 @@ ALIAS_BOMB = "a: &a [x, x, x, x, x, x, x, x, x, x]\n" + "".join(
     for k in range(8)) + "duration_s: 5\n"
 
 SCN = "duration_s: 2\n"  # the smallest valid scenario
+# A pattern file with the ID colours of ids 0, 1 and 2 to fill in.
+PAT = ("name: t\nteam: {shape: rect, size_m: [0.03, 0.03], offset_m: [-0.0175, 0]}\nids:\n" +
+       "".join("  %d: [{shape: rect, size_m: [0.03, 0.03], offset_m: [0.0175, 0], color: %%s}]\n" % i
+               for i in range(3)))
 ROBOT = "robots:\n  - {robot: yellow1, pose: [%s, %s, 0]}\n"
 
 
@@ -211,6 +215,28 @@ CASES = [
          files={"c.yaml": CALIB, "f.png": png(640, 480, 2, 16)}),
     Case("camera", "image over 64 MiB", "detect --calib {d}/c.yaml {d}/f.png", "f.png: larger than 67108864 bytes",
          files={"c.yaml": CALIB, "f.png": bytes(65 << 20)}),
+    # --- patterns and colour learning ---
+    Case("pattern", "pattern: two ids alike", "match --pattern {d}/p.yaml --duration 1",
+         "p.yaml:4: pattern t: ids: ids 0 and 2 cannot be told apart",
+         files={"p.yaml": PAT % ("red", "green", "red")}),
+    Case("pattern", "pattern: unknown colour class", "match --mode vision --pattern {d}/p.yaml --duration 1",
+         "--pattern {d}/p.yaml: camera config: patterns.yellow: pattern t paints colour 'teal' that the palette lacks",
+         files={"p.yaml": PAT % ("red", "green", "teal")}),
+    Case("pattern", "pattern: ID shape in a team colour", "render --pattern {d}/p.yaml --out {d}/f.png",
+         "p.yaml:6: pattern t: ids.2[0].color: 'blue' is the ball's or a team's colour",
+         files={"p.yaml": PAT % ("red", "green", "blue")}),
+    Case("pattern", "pattern: robots larger than the simulated", "match --pattern {d}/p.yaml --duration 1",
+         "--pattern {d}/p.yaml: camera config: patterns.yellow.robot.size_m: pattern t is for 80", files={"p.yaml": "robot: {size_m: 0.08}\n" + PAT % ("red", "green", "cyan")}),
+    Case("pattern", "pattern with --yellow-pattern", "match --pattern {d}/p.yaml --yellow-pattern {d}/p.yaml",
+         "--pattern sets both teams", files={"p.yaml": PAT % ("red", "green", "cyan")}),
+    Case("colors", "colors: sample off the image", "colors --image {d}/f.png --samples {d}/s.yaml --out {d}/c.yaml",
+         "s.yaml: colors: a sample of 'red' lies off the 64x48 image",
+         files={"f.png": png(64, 48, 2), "s.yaml": "red: [[70, 10]]\n"}),
+    Case("colors", "colors: sample not a point", "colors --image {d}/f.png --samples {d}/s.yaml --out {d}/c.yaml",
+         "s.yaml:1: red: item 0: a point [u, v] or {{rect: [x, y, w, h]}}",
+         files={"f.png": png(64, 48, 2), "s.yaml": "red: [[7, 1, 3]]\n"}),
+    Case("colors", "colors: output onto the samples", "colors --image {d}/f.png --samples {d}/s.yaml --out {d}/s.yaml",
+         "--out", files={"f.png": png(64, 48, 2), "s.yaml": "red: [[7, 1]]\n"}),
     # --- detect --video ---
     Case("video", "video: missing", "detect --calib {d}/c.yaml --video {d}/none.avi --csv {d}/o.csv",
          "--video {d}/none.avi: no such file", files={"c.yaml": CALIB}),

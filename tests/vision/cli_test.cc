@@ -80,6 +80,56 @@ TEST_F(CliTest, CalibrateThenDetectASequence) {
   EXPECT_TRUE(fs::exists(P("ov/f2.png")));
 }
 
+// `colors` learns the ball from 9 pixels of a half-lit frame; `detect` then finds
+// the ball with the learned file. Sampling one patch as two classes is warned about.
+TEST_F(CliTest, ColorsLearnsFromSamplesAndWarnsAboutOverlaps) {
+  const Calibration truth = testing::TrueCamera(2.0, 5.0, -0.06, 0.0);
+  io::SaveCalibration(P("calib.yaml"), truth);
+  const Vec2 ball{0.1, 0.1};
+  cv::Mat img = testing::Draw(truth, {ball, {}, {}});
+  img = img * 0.5;  // half the light
+  ASSERT_TRUE(cv::imwrite(P("f.png"), img));
+  const cv::Point2d c = truth.WorldToImage({ball.x, ball.y, BallParams{}.radius_m});
+  const int u = static_cast<int>(std::lround(c.x)) - 1, v = static_cast<int>(std::lround(c.y)) - 1;
+  std::ofstream(P("s.yaml")) << "ball: [{rect: [" << u << ", " << v << ", 3, 3]}]\n";
+  std::string out, err;
+  ASSERT_EQ(Run("colors --image " + P("f.png") + " --samples " + P("s.yaml") + " --out " +
+                    P("c.yaml") + " --json",
+                &out, &err),
+            0)
+      << err;
+  const nlohmann::json j = nlohmann::json::parse(out);
+  ASSERT_EQ(j["classes"].size(), 1u);
+  EXPECT_EQ(j["classes"][0]["name"], "ball");
+  EXPECT_EQ(j["classes"][0]["pixels"], 9);
+  EXPECT_DOUBLE_EQ(j["classes"][0]["as_self"].get<double>(), 1.0);
+  EXPECT_EQ(j["warnings"], 0);
+  const ColorClasses learned = io::LoadColorClasses(P("c.yaml"));
+  EXPECT_NE(learned.Get("ball")->ranges[0], ColorClasses{}.Get("ball")->ranges[0]);
+  EXPECT_EQ(learned.classes.size(), ColorClasses{}.classes.size());  // the others kept
+  ASSERT_EQ(Run("detect --calib " + P("calib.yaml") + " --colors " + P("c.yaml") + " --json " +
+                    P("f.png"),
+                &out, &err),
+            0)
+      << err;
+  const nlohmann::json d = nlohmann::json::parse(out);
+  ASSERT_FALSE(d[0]["ball"].is_null());
+  EXPECT_NEAR(d[0]["ball"]["x"].get<double>(), ball.x, 0.002);
+  EXPECT_NEAR(d[0]["ball"]["y"].get<double>(), ball.y, 0.002);
+
+  std::ofstream(P("s2.yaml")) << "ball: [{rect: [" << u << ", " << v << ", 3, 3]}]\n"
+                              << "teal: [{rect: [" << u << ", " << v << ", 3, 3]}]\n";
+  ASSERT_EQ(
+      Run("colors --image " + P("f.png") + " --samples " + P("s2.yaml") + " --out " + P("c2.yaml"),
+          &out, &err),
+      0)
+      << err;
+  EXPECT_NE(err.find("classes 'ball' and 'teal' overlap"), std::string::npos) << err;
+  EXPECT_NE(err.find("only 0 of 9 'teal' samples classify as 'teal' (most others: 'ball')"),
+            std::string::npos)
+      << err;
+}
+
 TEST_F(CliTest, BadInputsExitTwoNamingTheFile) {
   std::string out, err;
   std::ofstream(P("bad.yaml")) << "model: camera\nimage_size: [640, 480]\n";
