@@ -1,5 +1,6 @@
 #include "io/vision_io.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -241,10 +242,40 @@ vision::ColorClasses ParseColorClasses(StrictMap& map) {
         if (!node[k].IsMap()) map.Fail(node[k], name, "each range is {h: [lo, hi], s: .., v: ..}");
         ranges.push_back(ParseRange(m, node[k], {}, true));
       }
+    } else if (node.IsMap() && node["samples"]) {
+      // A sample-trained class: RGB triples (like the palette) and an angle.
+      StrictMap m = map.Child(name);
+      vision::ColorSampleModel model;
+      const YAML::Node list = m.Raw("samples");
+      if (!list.IsSequence() || list.size() == 0 || list.size() > 4096) {
+        m.Fail(list, "samples", "a list of 1 to 4096 RGB triples [r, g, b]");
+      }
+      for (const YAML::Node& item : list) {
+        std::vector<int> rgb;
+        try {
+          rgb = item.as<std::vector<int>>();
+        } catch (const YAML::Exception&) {
+          m.Fail(item, "samples", "each sample is [r, g, b] of integers");
+        }
+        if (rgb.size() != 3 || *std::min_element(rgb.begin(), rgb.end()) < 0 ||
+            *std::max_element(rgb.begin(), rgb.end()) > 255) {
+          m.Fail(item, "samples", "each sample is [r, g, b] within 0..255");
+        }
+        model.samples.emplace_back(static_cast<uchar>(rgb[2]), static_cast<uchar>(rgb[1]),
+                                   static_cast<uchar>(rgb[0]));
+      }
+      m.Get("max_angle_deg", &model.max_angle_deg);
+      if (!(model.max_angle_deg > 0 && model.max_angle_deg <= 45)) {
+        m.Fail(m.Raw("max_angle_deg"), "max_angle_deg", "must be in (0, 45]");
+      }
+      m.Finish();
+      c.SetModel(name, std::move(model));
+      continue;
     } else if (node.IsMap()) {
       StrictMap m = map.Child(name);
+      const bool boxed = known && !known->ranges.empty();
       ranges.push_back(
-          ParseRange(m, node, known ? known->ranges.front() : vision::HsvRange{}, !known));
+          ParseRange(m, node, boxed ? known->ranges.front() : vision::HsvRange{}, !boxed));
     } else {
       map.Fail(node, name, "must be {h: [lo, hi], s: [lo, hi], v: [lo, hi]} or a list of them");
     }
@@ -320,6 +351,15 @@ std::string ColorClassesToYaml(const vision::ColorClasses& classes) {
   };
   for (const vision::NamedColorClass& k : classes.classes) {
     out << k.name << ": ";
+    if (!k.model.samples.empty()) {
+      out << "{max_angle_deg: " << k.model.max_angle_deg << ", samples: [";
+      for (std::size_t i = 0; i < k.model.samples.size(); ++i) {
+        const cv::Vec3b& p = k.model.samples[i];
+        out << (i ? ", " : "") << "[" << int{p[2]} << ", " << int{p[1]} << ", " << int{p[0]} << "]";
+      }
+      out << "]}\n";
+      continue;
+    }
     if (k.ranges.size() == 1) {
       box(k.ranges.front());
     } else {

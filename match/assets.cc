@@ -25,6 +25,10 @@ std::uint64_t VisionAssetsKey(const MatchConfig& c) {
         h.Add(static_cast<std::uint64_t>(v));
       }
     }
+    h.Add(k.model.max_angle_deg);
+    for (const cv::Vec3b& p : k.model.samples) {
+      h.Add(static_cast<std::uint64_t>(p[0] | p[1] << 8 | p[2] << 16));
+    }
   }
   return h.value();
 }

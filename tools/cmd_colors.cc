@@ -19,6 +19,7 @@ void AddColorsCommand(CLI::App& app, Handler* run) {
     std::string image, samples, out, base;
     bool json = false;
     double min_self = 0.95;
+    std::string model = "box";
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
@@ -34,6 +35,10 @@ void AddColorsCommand(CLI::App& app, Handler* run) {
   cmd->add_option("--min-self", o->min_self,
                   "warn when a class keeps less than this share of its own samples (default 0.95)")
       ->check(Within(0.0, 1.0));
+  cmd->add_option("--model", o->model,
+                  "box: one HSV box per class (readable, editable); samples: the sample colours "
+                  "themselves, within a colour angle (follows curved clusters)")
+      ->check(CLI::IsMember({"box", "samples"}));
   cmd->add_flag("--json", o->json, "print the report as JSON");
   cmd->callback([o, run] {
     *run = [o] {
@@ -44,7 +49,9 @@ void AddColorsCommand(CLI::App& app, Handler* run) {
           o->base.empty() ? vision::ColorClasses{} : io::LoadColorClasses(o->base);
       vision::ColorLearning learned;
       try {
-        learned = vision::LearnColorClasses(img, samples, base);
+        learned = vision::LearnColorClasses(
+            img, samples, base,
+            o->model == "box" ? vision::LearnedModel::kBox : vision::LearnedModel::kSamples);
       } catch (const std::invalid_argument& e) {
         throw io::ConfigError(o->samples + ": " + e.what());
       }

@@ -51,7 +51,7 @@ double Volume(const HsvRange& r) {
 }  // namespace
 
 ColorLearning LearnColorClasses(const cv::Mat& bgr, const std::vector<ClassSamples>& samples,
-                                const ColorClasses& base) {
+                                const ColorClasses& base, LearnedModel model) {
   if (bgr.empty() || bgr.type() != CV_8UC3) {
     throw std::invalid_argument("colors: the image must be an 8-bit colour image");
   }
@@ -110,7 +110,18 @@ ColorLearning LearnColorClasses(const cv::Mat& bgr, const std::vector<ClassSampl
     r.s_max = std::min(255, *smax + ms);
     r.v_min = std::max(0, *vmin - mv);
     r.v_max = 255;  // brighter than any sample is still the colour
-    out.classes.Set(cs.name, {r});
+    if (model == LearnedModel::kBox) {
+      out.classes.Set(cs.name, {r});
+    } else {
+      ColorSampleModel m;
+      for (const Hsv& p : pixels[k]) {
+        if (std::find(m.samples.begin(), m.samples.end(), p.bgr) == m.samples.end() &&
+            m.samples.size() < 4096) {
+          m.samples.push_back(p.bgr);
+        }
+      }
+      out.classes.SetModel(cs.name, std::move(m));
+    }
     out.learned.push_back({cs.name, r, static_cast<int>(pixels[k].size()), 0, "", 0});
   }
   out.classes.Validate();
@@ -135,7 +146,8 @@ ColorLearning LearnColorClasses(const cv::Mat& bgr, const std::vector<ClassSampl
       }
     }
   }
-  for (size_t a = 0; a < samples.size(); ++a) {
+  // Box overlaps (a sample model's separability is its samples' classification above).
+  for (size_t a = 0; model == LearnedModel::kBox && a < samples.size(); ++a) {
     for (size_t b = a + 1; b < samples.size(); ++b) {
       const HsvRange& ra = out.learned[a].range;
       const HsvRange& rb = out.learned[b].range;

@@ -6,6 +6,7 @@
 
 #include <opencv2/core.hpp>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -22,7 +23,7 @@ struct ClassSamples {
 /// What one learned class looks like, and how its samples classify.
 struct LearnedClass {
   std::string name;      ///< class name
-  HsvRange range;        ///< the learned box
+  HsvRange range;        ///< the learned box (kBox), or the samples' own spread (kSamples)
   int pixels = 0;        ///< sample pixels
   int as_self = 0;       ///< of them, classified as this class by the learned table
   std::string confused;  ///< the class most of the others went to ("" when none)
@@ -44,10 +45,17 @@ struct ColorLearning {
   std::vector<ClassOverlap> overlaps;  ///< pairs of learned classes whose boxes meet
 };
 
-/// Learns one HSV box per class from the samples of a CV_8UC3 frame. Throws
+/// What a learned class is.
+enum class LearnedModel : std::uint8_t {
+  kBox,      ///< one HSV box around the samples, with margins
+  kSamples,  ///< the sample colours themselves (ColorSampleModel)
+};
+
+/// Learns one class per sampled name from a CV_8UC3 frame. Throws
 /// std::invalid_argument for an empty class, a rectangle off the image, or a
 /// result the table cannot hold (e.g. more than 31 classes).
 ColorLearning LearnColorClasses(const cv::Mat& bgr, const std::vector<ClassSamples>& samples,
-                                const ColorClasses& base = ColorClasses{});
+                                const ColorClasses& base = ColorClasses{},
+                                LearnedModel model = LearnedModel::kBox);
 
 }  // namespace sb::vision

@@ -15,16 +15,16 @@ std::vector<NamedColorClass> DefaultColorClasses() {
   // Saturated classes start at s 150 and pale ones end at s 142, so saturation
   // alone keeps red from pink, blue from sky_blue and green from light_green.
   return {
-      {"ball", {{7, 20, 170, 255, 25, 255}}},         // orange (dark limb kept, white mixes not)
-      {"yellow", {{21, 40, 150, 255, 60, 255}}},      // yellow team shape
-      {"blue", {{100, 130, 150, 255, 60, 255}}},      // blue team shape
-      {"red", {{172, 4, 150, 255, 60, 255}}},         // hue wraps through 180
-      {"green", {{45, 80, 150, 255, 50, 255}}},       //
-      {"magenta", {{138, 165, 150, 255, 60, 255}}},   //
-      {"cyan", {{82, 98, 150, 255, 60, 255}}},        //
-      {"pink", {{156, 177, 55, 142, 80, 255}}},       // pale: hue of magenta-red, low saturation
-      {"sky_blue", {{94, 114, 55, 142, 80, 255}}},    // pale blue
-      {"light_green", {{45, 80, 55, 142, 80, 255}}},  // pale green
+      {"ball", {{7, 20, 170, 255, 25, 255}}, {}},        // orange (dark limb kept, white mixes not)
+      {"yellow", {{21, 40, 150, 255, 60, 255}}, {}},     // yellow team shape
+      {"blue", {{100, 130, 150, 255, 60, 255}}, {}},     // blue team shape
+      {"red", {{172, 4, 150, 255, 60, 255}}, {}},        // hue wraps through 180
+      {"green", {{45, 80, 150, 255, 50, 255}}, {}},      //
+      {"magenta", {{138, 165, 150, 255, 60, 255}}, {}},  //
+      {"cyan", {{82, 98, 150, 255, 60, 255}}, {}},       //
+      {"pink", {{156, 177, 55, 142, 80, 255}}, {}},      // pale: hue of magenta-red, low saturation
+      {"sky_blue", {{94, 114, 55, 142, 80, 255}}, {}},   // pale blue
+      {"light_green", {{45, 80, 55, 142, 80, 255}}, {}},  // pale green
   };
 }
 
@@ -59,8 +59,19 @@ void ColorClasses::Set(const std::string& name, std::vector<HsvRange> ranges) {
   const ColorClass c = Find(name);
   if (c != kNoClass) {
     classes[c - 1u].ranges = std::move(ranges);
+    classes[c - 1u].model = {};
   } else {
-    classes.push_back({name, std::move(ranges)});
+    classes.push_back({name, std::move(ranges), {}});
+  }
+}
+
+void ColorClasses::SetModel(const std::string& name, ColorSampleModel model) {
+  const ColorClass c = Find(name);
+  if (c != kNoClass) {
+    classes[c - 1u].ranges.clear();
+    classes[c - 1u].model = std::move(model);
+  } else {
+    classes.push_back({name, {}, std::move(model)});
   }
 }
 
@@ -86,7 +97,15 @@ void ColorClasses::Validate() const {
     for (size_t j = 0; j < i; ++j) {
       if (classes[j].name == k.name) throw std::invalid_argument(name + ": defined twice");
     }
-    if (k.ranges.empty()) throw std::invalid_argument(name + ": no HSV range");
+    if (k.ranges.empty() == k.model.samples.empty()) {
+      throw std::invalid_argument(name + ": give HSV ranges or samples (exactly one)");
+    }
+    if (!k.model.samples.empty()) {
+      if (k.model.samples.size() > 4096) throw std::invalid_argument(name + ": over 4096 samples");
+      if (!(k.model.max_angle_deg > 0 && k.model.max_angle_deg <= 45)) {
+        throw std::invalid_argument(name + ".max_angle_deg: must be in (0, 45]");
+      }
+    }
     for (const HsvRange& r : k.ranges) {
       auto check = [&](int value, int hi, const char* field) {
         if (value < 0 || value > hi) {
@@ -129,20 +148,40 @@ void BgrToHsv(int b, int g, int r, int* h, int* s, int* v) {
 
 ColorTable::ColorTable(const ColorClasses& classes) : classes_(classes), lut_(64 * 64 * 64, 0) {
   classes_.Validate();
+  // Sample models as unit BGR directions and brightness.
+  struct Unit {
+    double b, g, r, bright;
+  };
+  std::vector<std::vector<Unit>> units(classes_.classes.size());
+  std::vector<double> cos_min(classes_.classes.size(), 1.0);
+  for (size_t c = 0; c < classes_.classes.size(); ++c) {
+    const ColorSampleModel& m = classes_.classes[c].model;
+    cos_min[c] = std::cos(m.max_angle_deg * 3.14159265358979323846 / 180.0);
+    for (const cv::Vec3b& p : m.samples) {
+      const double n = std::sqrt(1.0 * p[0] * p[0] + 1.0 * p[1] * p[1] + 1.0 * p[2] * p[2]);
+      if (n < 1.0) continue;  // black has no colour direction
+      units[c].push_back({p[0] / n, p[1] / n, p[2] / n, 1.0 * std::max({p[0], p[1], p[2]})});
+    }
+  }
   for (int qb = 0; qb < 64; ++qb) {
     for (int qg = 0; qg < 64; ++qg) {
       for (int qr = 0; qr < 64; ++qr) {
         // Classify the centre of the quantisation bin.
+        const int b = qb * 4 + 2, g = qg * 4 + 2, r = qr * 4 + 2;
         int h = 0, s = 0, v = 0;
-        BgrToHsv(qb * 4 + 2, qg * 4 + 2, qr * 4 + 2, &h, &s, &v);
+        BgrToHsv(b, g, r, &h, &s, &v);
+        const double n = std::sqrt(1.0 * b * b + 1.0 * g * g + 1.0 * r * r);
         std::uint8_t label = 0;
         for (size_t c = 0; c < classes_.classes.size() && label == 0; ++c) {
-          for (const HsvRange& r : classes_.classes[c].ranges) {
-            if (r.Contains(h, s, v)) {
-              label = static_cast<std::uint8_t>(c + 1);
-              break;
-            }
+          bool in = false;
+          for (const HsvRange& range : classes_.classes[c].ranges)
+            in = in || range.Contains(h, s, v);
+          for (size_t k = 0; k < units[c].size() && !in; ++k) {
+            const Unit& u = units[c][k];
+            in = (u.b * b + u.g * g + u.r * r) >= cos_min[c] * n && v >= 0.4 * u.bright &&
+                 v <= 2.5 * u.bright;
           }
+          if (in) label = static_cast<std::uint8_t>(c + 1);
         }
         lut_[(qb << 12) | (qg << 6) | qr] = label;
       }

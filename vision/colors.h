@@ -40,10 +40,23 @@ struct HsvRange {
   bool operator==(const HsvRange&) const = default;
 };
 
-/// One named class: a pixel belongs when its HSV lies in any of the ranges.
+/// A class trained from pixel samples: a colour belongs when it points within
+/// max_angle_deg of some sample's colour (the angle between BGR vectors measures hue
+/// and saturation, not brightness) and its brightness (largest channel) is within
+/// [0.4, 2.5] x that sample's, so vignetting and a darker room keep it.
+struct ColorSampleModel {
+  std::vector<cv::Vec3b> samples;  ///< BGR
+  double max_angle_deg = 6.0;      ///< colour-direction tolerance
+  /// Exact equality.
+  bool operator==(const ColorSampleModel&) const = default;
+};
+
+/// One named class: defined by HSV boxes (a pixel belongs when its HSV lies in any
+/// of them) or by a sample model; exactly one of the two.
 struct NamedColorClass {
   std::string name;              ///< e.g. "ball", "yellow", "cyan"
-  std::vector<HsvRange> ranges;  ///< union of HSV boxes (at least one)
+  std::vector<HsvRange> ranges;  ///< union of HSV boxes
+  ColorSampleModel model;        ///< used when it has samples (then no ranges)
   /// Exact equality.
   bool operator==(const NamedColorClass&) const = default;
 };
@@ -70,8 +83,10 @@ struct ColorClasses {
   const std::string& Name(ColorClass c) const;
   /// The class `name`, or null.
   const NamedColorClass* Get(std::string_view name) const;
-  /// Replaces the ranges of `name`, appending the class when new.
+  /// Replaces the definition of `name` by HSV boxes, appending the class when new.
   void Set(const std::string& name, std::vector<HsvRange> ranges);
+  /// Replaces the definition of `name` by a sample model, appending the class when new.
+  void SetModel(const std::string& name, ColorSampleModel model);
   /// Throws std::invalid_argument naming the class and field out of range.
   void Validate() const;
   /// Exact equality.

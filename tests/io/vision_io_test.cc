@@ -105,6 +105,15 @@ TEST_F(VisionIoTest, ColorFileOverridesAndErrors) {
   EXPECT_THROW(LoadColorClasses(Write("d4.yaml", "Teal: {h: [1, 2], s: [1, 2], v: [1, 2]}\n")),
                ConfigError);
   EXPECT_THROW(LoadColorClasses(Write("d5.yaml", "red: []\n")), ConfigError);
+  // A sample-trained class: RGB in the file, BGR in memory, written back equal.
+  const vision::ColorClasses sampled = LoadColorClasses(
+      Write("d6.yaml", "purple: {samples: [[200, 40, 120], [190, 35, 110]], max_angle_deg: 5}\n"));
+  ASSERT_NE(sampled.Get("purple"), nullptr);
+  EXPECT_EQ(sampled.Get("purple")->model.samples.at(0), cv::Vec3b(120, 40, 200));
+  EXPECT_EQ(sampled.Get("purple")->model.max_angle_deg, 5);
+  EXPECT_EQ(LoadColorClasses(Write("d7.yaml", ColorClassesToYaml(sampled))), sampled);
+  EXPECT_THROW(LoadColorClasses(Write("d8.yaml", "purple: {samples: [[300, 0, 0]]}\n")),
+               ConfigError);
   EXPECT_THROW(LoadColorClasses(Write("e.yaml", "ball: {h: [5, 222]}\n")), ConfigError);
   EXPECT_THROW(LoadColorClasses(Write("f.yaml", "ball: {s: [200, 100]}\n")), ConfigError);
   EXPECT_THROW(LoadColorClasses(Write("g.yaml", "ball: {hue: [1, 2]}\n")), ConfigError);

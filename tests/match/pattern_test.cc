@@ -145,30 +145,44 @@ std::vector<vision::ClassSamples> Samples(const MatchConfig& cfg, const camera::
 
 TEST(PatternMatch, HalfTheLightWithColoursLearnedFromTwentyPointsPerClass) {
   for (const char* name : kPatterns) {
-    MatchConfig cfg = PatternMatch(Load(name));
-    cfg.camera.imperfections.light_gain = 0.5;
-    camera::Renderer r(cfg.camera, 99);
-    const WorldState w = InitialWorld(cfg);
-    const camera::Frame f = r.Render(w);
-    const vision::ColorLearning learned = vision::LearnColorClasses(f.bgr, Samples(cfg, r, w));
-    for (const vision::LearnedClass& l : learned.learned) {
-      EXPECT_EQ(l.pixels, 20) << name << " " << l.name;
-      EXPECT_EQ(l.as_self, 20) << name << " " << l.name;
+    for (const vision::LearnedModel model :
+         {vision::LearnedModel::kBox, vision::LearnedModel::kSamples}) {
+      const std::string what =
+          std::string(name) + (model == vision::LearnedModel::kBox ? " box" : " samples");
+      MatchConfig cfg = PatternMatch(Load(name));
+      cfg.camera.imperfections.light_gain = 0.5;
+      camera::Renderer r(cfg.camera, 99);
+      const WorldState w = InitialWorld(cfg);
+      const camera::Frame f = r.Render(w);
+      const vision::ColorLearning learned =
+          vision::LearnColorClasses(f.bgr, Samples(cfg, r, w), vision::ColorClasses{}, model);
+      for (const vision::LearnedClass& l : learned.learned) {
+        EXPECT_EQ(l.pixels, 20) << what << " " << l.name;
+        EXPECT_EQ(l.as_self, 20) << what << " " << l.name;
+      }
+      // The learned boxes, not the built-in ones, are what the loop then uses.
+      for (const vision::LearnedClass& l : learned.learned) {
+        const vision::NamedColorClass& k = *learned.classes.Get(l.name);
+        EXPECT_NE(k, *vision::ColorClasses{}.Get(l.name)) << what << " " << l.name;
+        if (model == vision::LearnedModel::kBox) {
+          EXPECT_EQ(k.ranges.at(0), l.range);
+        } else {
+          EXPECT_TRUE(k.ranges.empty());
+          EXPECT_GE(k.model.samples.size(), 5u) << what << " " << l.name;
+        }
+      }
+      if (model == vision::LearnedModel::kBox) {
+        Accuracy built_in;  // for the record: the built-in thresholds in the same light
+        RunMatch(cfg, 5, &built_in);
+        std::printf("%-24s built-in colours: ball %.3f mm, found %.2f %% / %.2f %%\n", name,
+                    built_in.BallRms(), 100.0 * built_in.ball_found / built_in.ball_n,
+                    100.0 * built_in.robot_found / built_in.robot_n);
+      }
+      cfg.vision.colors = learned.classes;
+      Accuracy a;
+      RunMatch(cfg, 5, &a);
+      ExpectTargets(a, what + " at half light");
     }
-    // The learned boxes, not the built-in ones, are what the loop then uses.
-    for (const vision::LearnedClass& l : learned.learned) {
-      EXPECT_NE(l.range, vision::ColorClasses{}.Get(l.name)->ranges[0]) << name << " " << l.name;
-      EXPECT_EQ(learned.classes.Get(l.name)->ranges[0], l.range);
-    }
-    Accuracy built_in;  // for the record: the built-in thresholds in the same light
-    RunMatch(cfg, 5, &built_in);
-    std::printf("%-24s built-in colours: ball %.3f mm, found %.2f %% / %.2f %%\n", name,
-                built_in.BallRms(), 100.0 * built_in.ball_found / built_in.ball_n,
-                100.0 * built_in.robot_found / built_in.robot_n);
-    cfg.vision.colors = learned.classes;
-    Accuracy a;
-    RunMatch(cfg, 5, &a);
-    ExpectTargets(a, std::string(name) + " at half light");
   }
 }
 

@@ -117,6 +117,24 @@ TEST_F(CliTest, ColorsLearnsFromSamplesAndWarnsAboutOverlaps) {
   EXPECT_NEAR(d[0]["ball"]["x"].get<double>(), ball.x, 0.002);
   EXPECT_NEAR(d[0]["ball"]["y"].get<double>(), ball.y, 0.002);
 
+  // The same samples as a sample-trained class: the file holds them, detect still works.
+  ASSERT_EQ(Run("colors --model samples --image " + P("f.png") + " --samples " + P("s.yaml") +
+                    " --out " + P("c3.yaml"),
+                &out, &err),
+            0)
+      << err;
+  const ColorClasses sampled = io::LoadColorClasses(P("c3.yaml"));
+  EXPECT_TRUE(sampled.Get("ball")->ranges.empty());
+  EXPECT_FALSE(sampled.Get("ball")->model.samples.empty());
+  ASSERT_EQ(Run("detect --calib " + P("calib.yaml") + " --colors " + P("c3.yaml") + " --json " +
+                    P("f.png"),
+                &out, &err),
+            0)
+      << err;
+  const nlohmann::json d3 = nlohmann::json::parse(out);
+  ASSERT_FALSE(d3[0]["ball"].is_null());
+  EXPECT_NEAR(d3[0]["ball"]["x"].get<double>(), ball.x, 0.002);
+
   std::ofstream(P("s2.yaml")) << "ball: [{rect: [" << u << ", " << v << ", 3, 3]}]\n"
                               << "teal: [{rect: [" << u << ", " << v << ", 3, 3]}]\n";
   ASSERT_EQ(

@@ -96,6 +96,31 @@ TEST(ColorsTest, AddedClassWithTwoRangesClassifiesBoth) {
   EXPECT_THROW(many.Validate(), std::invalid_argument);
 }
 
+// A class trained from samples keeps its colour under a gain change, and not others.
+TEST(ColorsTest, SampleModelClassifiesTheSampledColourAtAnyBrightness) {
+  ColorClasses c;
+  ColorSampleModel m;
+  m.samples = {{100, 150, 200}, {95, 145, 195}};  // a tan no built-in class claims, BGR
+  c.SetModel("tan", m);
+  ASSERT_NO_THROW(c.Validate());
+  const ColorTable table{c};
+  const ColorClass id = c.Find("tan");
+  for (const double gain : {1.2, 1.0, 0.7, 0.5}) {
+    const uchar p[3] = {static_cast<uchar>(98 * gain), static_cast<uchar>(148 * gain),
+                        static_cast<uchar>(198 * gain)};
+    EXPECT_EQ(table.Classify(p), id) << gain;
+  }
+  const uchar dim[3] = {19, 29, 39};       // a fifth of the brightness: too dark
+  const uchar magenta[3] = {230, 0, 230};  // another direction
+  const uchar grey[3] = {120, 120, 120};
+  EXPECT_NE(table.Classify(dim), id);
+  EXPECT_EQ(c.Name(table.Classify(magenta)), "magenta");
+  EXPECT_NE(table.Classify(grey), id);
+  ColorClasses both = c;
+  both.classes.back().ranges = {{0, 10, 0, 255, 0, 255}};
+  EXPECT_THROW(both.Validate(), std::invalid_argument);  // boxes or samples, not both
+}
+
 TEST(ColorsTest, NoisyBlackFieldIsNeverAColour) {
   const ColorTable table{ColorClasses{}};
   Rng rng(3);
