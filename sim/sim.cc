@@ -488,6 +488,22 @@ struct Sim::Impl {
     Place(k);
   }
 
+  // True when a robot centred at p, at any heading, is clear of the walls, the
+  // corner triangles and the goals (its circumscribed circle plus 5 mm inside).
+  bool FreeSpot(Vec2 p, const WorldState& s, int self, double edge) const {
+    const FieldGeometry& f = config.field;
+    if (std::abs(p.x) > f.HalfLength() - edge || std::abs(p.y) > f.HalfWidth() - edge) return false;
+    if (!InsidePitch(f, p, edge)) return false;
+    // Circumscribed circles apart: no overlap whatever the two headings.
+    const double apart = config.robot.size_m * std::sqrt(2.0) + 0.005;
+    for (int j = 0; j < kNumRobots; ++j) {
+      const RobotState& q = s.robots[j];
+      if (j == self || !q.active) continue;
+      if (Norm(Vec2{q.pose.x - p.x, q.pose.y - p.y}) < apart) return false;
+    }
+    return true;
+  }
+
   void PlaceFreeBall() {
     const FieldGeometry& f = config.field;
     const std::array<Vec2, 4> marks = f.FreeBallMarks();
@@ -499,18 +515,49 @@ struct Sim::Impl {
     s.ball = {mark, {0.0, 0.0}};
     const double clear = config.referee.free_ball_clearance_m;
     const double edge = 0.5 * config.robot.size_m * std::sqrt(2.0) + 0.005;
+    std::array<bool, kNumRobots> moving{};
     for (int i = 0; i < kNumRobots; ++i) {
+      const RobotState& r = s.robots[i];
+      moving[i] = r.active && Norm(Vec2{r.pose.x - mark.x, r.pose.y - mark.y}) < clear;
+    }
+    // Robots that must move are first taken out of the way, so a spot is
+    // checked only against robots that stay and robots already placed.
+    for (int i = 0; i < kNumRobots; ++i) {
+      if (moving[i]) s.robots[i].active = false;
+    }
+    for (int i = 0; i < kNumRobots; ++i) {
+      if (!moving[i]) continue;
       RobotState& r = s.robots[i];
-      if (!r.active) continue;
       Vec2 d{r.pose.x - mark.x, r.pose.y - mark.y};
-      const double dist = Norm(d);
-      if (dist >= clear) continue;
-      if (dist < 1e-9) d = {-static_cast<double>(AttackSign(s, RobotAt(i).team)), 0.0};
-      const Vec2 p = mark + (clear / Norm(d)) * d;
-      r.pose.x = std::clamp(p.x, -f.HalfLength() + edge, f.HalfLength() - edge);
-      r.pose.y = std::clamp(p.y, -f.HalfWidth() + edge, f.HalfWidth() - edge);
+      if (Norm(d) < 1e-9) d = {-static_cast<double>(AttackSign(s, RobotAt(i).team)), 0.0};
+      d = (1.0 / Norm(d)) * d;
+      // First choice: out along its own bearing, clamped into the field. When that
+      // spot is taken (another robot, a corner), the nearest free one round the
+      // mark, then on wider rings. Deterministic: a fixed search order.
+      const Vec2 p0 = mark + clear * d;
+      Vec2 spot{std::clamp(p0.x, -f.HalfLength() + edge, f.HalfLength() - edge),
+                std::clamp(p0.y, -f.HalfWidth() + edge, f.HalfWidth() - edge)};
+      bool found = FreeSpot(spot, s, i, edge);
+      constexpr int kSteps = 24;  // 15 degree steps
+      for (int ring = 0; ring < 8 && !found; ++ring) {
+        const double radius = clear + ring * config.robot.size_m;
+        for (int k = 0; k <= kSteps && !found; ++k) {
+          const double a = (k % 2 == 1 ? 1.0 : -1.0) * ((k + 1) / 2) * (2.0 * kPi / kSteps);
+          const Vec2 u{d.x * std::cos(a) - d.y * std::sin(a),
+                       d.x * std::sin(a) + d.y * std::cos(a)};
+          const Vec2 q = mark + radius * u;
+          if (FreeSpot(q, s, i, edge)) {
+            spot = q;
+            found = true;
+          }
+        }
+      }
+      if (!found) throw std::logic_error("free ball: no free spot for robot " + RobotName(i));
+      r.pose.x = spot.x;
+      r.pose.y = spot.y;
       r.twist = {};
       r.wheel = {};
+      r.active = true;
     }
     Place(s);
   }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "common/angle.h"
+#include "common/rng.h"
 #include "sim/sim.h"
 #include "tests/sim/sim_test_util.h"
 
@@ -237,6 +238,103 @@ TEST(RefereeTest, DisabledRefereeNeverIntervenes) {
   const Tally t = RunIdle(sim, 2000);
   EXPECT_EQ(t.goals + t.kickoffs + t.free_balls, 0);
   EXPECT_EQ(sim.state().ball.pos, (Vec2{0.8, 0.0}));
+}
+
+// Robots moved clear of a free-ball mark, checked against every other robot and
+// the walls right after the placement (before Box2D can push anything apart).
+void ExpectFreeBallPlacementClear(const Sim& sim, const std::array<bool, kNumRobots>& moved,
+                                  const std::string& what) {
+  const SimConfig& c = sim.config();
+  const WorldState& s = sim.state();
+  const double side = c.robot.size_m;
+  for (int i = 0; i < kNumRobots; ++i) {
+    const RobotState& r = s.robots[i];
+    if (!r.active) continue;
+    if (moved[i]) {
+      // Inside the field rectangle (not in a goal) and every corner inside the pitch.
+      EXPECT_LE(std::abs(r.pose.x), c.field.HalfLength()) << what << " robot " << i;
+      EXPECT_TRUE(testing::RobotInside(c.field, c.robot, r.pose, 0.0)) << what << " robot " << i;
+    }
+    for (int j = 0; j < i; ++j) {
+      const RobotState& q = s.robots[j];
+      if (!q.active || !(moved[i] || moved[j])) continue;
+      // Circumscribed circles apart: no overlap at any heading.
+      EXPECT_GE(Norm(Vec2{q.pose.x - r.pose.x, q.pose.y - r.pose.y}), side * std::sqrt(2.0))
+          << what << " robots " << j << " and " << i;
+    }
+  }
+}
+
+// Found by the truth soak (match 97, t = 43.155 s): blue 2, 12 cm from the mark,
+// was moved out along its bearing onto yellow 2, which stood just outside the
+// clearance, leaving their centres 48 mm apart.
+TEST(RefereeTest, FreeBallNeverPlacesARobotOnAnother) {
+  SimConfig c;
+  c.referee.stuck_ticks = 50;
+  Sim sim(c);
+  WorldState s = EmptyState({-0.30, 0.33});  // nearest mark (-0.375, 0.40)
+  s.robots[2].active = true;
+  s.robots[2].pose = {-0.5566, 0.4995, 0.66};
+  s.robots[5].active = true;
+  s.robots[5].pose = {-0.4918, 0.4393, 2.66};
+  sim.SetState(s);
+  const Tally t = RunIdle(sim, 50);
+  ASSERT_EQ(t.free_balls, 1);
+  // Outside the clearance: not moved (it settles by some 0.01 mm in 50 ticks).
+  EXPECT_NEAR(sim.state().robots[2].pose.x, s.robots[2].pose.x, 1e-4);
+  EXPECT_NEAR(sim.state().robots[2].pose.y, s.robots[2].pose.y, 1e-4);
+  const Pose2& moved = sim.state().robots[5].pose;
+  EXPECT_GE(Norm(Vec2{moved.x + 0.375, moved.y - 0.40}), c.referee.free_ball_clearance_m - 1e-9);
+  ExpectFreeBallPlacementClear(sim, {false, false, false, false, false, true}, "soak repro");
+}
+
+// Many seeded crowds round each mark, near walls and corners too: every robot
+// moved for a free ball lands clear of the others and inside the pitch.
+TEST(RefereeTest, FreeBallPlacementIsClearForCrowdsRoundEveryMark) {
+  SimConfig c;
+  c.referee.stuck_ticks = 5;
+  const std::array<Vec2, 4> marks = c.field.FreeBallMarks();
+  Rng rng(20261215);
+  const double side = c.robot.size_m, clear = c.referee.free_ball_clearance_m;
+  int moved_total = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const Vec2 mark = marks[trial % 4];
+    WorldState s = EmptyState({mark.x + 0.01, mark.y});
+    std::array<bool, kNumRobots> moved{};
+    for (int i = 0; i < kNumRobots; ++i) {
+      // Rejection-sample a start clear of the others (any heading) and of the walls.
+      for (int tries = 0; tries < 200; ++tries) {
+        const Pose2 p{mark.x + Uniform(rng, -0.3, 0.3), mark.y + Uniform(rng, -0.3, 0.3),
+                      Uniform(rng, -kPi, kPi)};
+        if (!InsidePitch(c.field, {p.x, p.y}, side) || std::abs(p.x) > c.field.HalfLength()) {
+          continue;
+        }
+        if (Norm(Vec2{p.x - mark.x - 0.01, p.y - mark.y}) < 0.5 * side * std::sqrt(2.0) + 0.03) {
+          continue;
+        }
+        bool ok = true;
+        for (int j = 0; j < i; ++j) {
+          const RobotState& q = s.robots[j];
+          if (q.active && Norm(Vec2{q.pose.x - p.x, q.pose.y - p.y}) < side * std::sqrt(2.0)) {
+            ok = false;
+          }
+        }
+        if (!ok) continue;
+        s.robots[i].active = true;
+        s.robots[i].pose = p;
+        moved[i] = Norm(Vec2{p.x - mark.x, p.y - mark.y}) < clear;
+        break;
+      }
+    }
+    Sim sim(c);
+    sim.SetState(s);
+    bool free_ball = false;
+    for (int k = 0; k < 10 && !free_ball; ++k) free_ball = sim.Step(Stop()).free_ball;
+    ASSERT_TRUE(free_ball) << "trial " << trial;
+    ExpectFreeBallPlacementClear(sim, moved, "trial " + std::to_string(trial));
+    for (int i = 0; i < kNumRobots; ++i) moved_total += moved[i] ? 1 : 0;
+  }
+  EXPECT_GT(moved_total, 400);  // the crowds do make robots move
 }
 
 }  // namespace
