@@ -3,6 +3,8 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 
 namespace sb::bench {
 
@@ -29,6 +31,21 @@ void ProgressLine::Finish() {
   std::lock_guard<std::mutex> lock(mu_);
   if (drawn_) std::fprintf(stderr, "\n");
   drawn_ = false;
+}
+
+long ResidentKb() {
+  std::FILE* f = std::fopen("/proc/self/status", "r");
+  if (!f) return -1;
+  long kb = -1;
+  char line[256];
+  while (std::fgets(line, sizeof line, f)) {
+    if (std::strncmp(line, "VmRSS:", 6) == 0) {
+      kb = std::strtol(line + 6, nullptr, 10);
+      break;
+    }
+  }
+  std::fclose(f);
+  return kb;
 }
 
 }  // namespace sb::bench

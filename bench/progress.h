@@ -32,4 +32,8 @@ class ProgressLine {
   std::mutex mu_;
 };
 
+/// This process's resident set size in kB (VmRSS of /proc/self/status), or -1 where
+/// that is not available.
+long ResidentKb();
+
 }  // namespace sb::bench

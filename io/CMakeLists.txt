@@ -5,6 +5,7 @@ add_library(sb_io
   camera_io.cc
   controller_io.cc
   files.cc
+  image_header.cc
   record.cc
   rules_io.cc
   scenario_io.cc

@@ -10,6 +10,8 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "io/image_header.h"
+
 namespace sb::io {
 
 std::string ReadInputFile(const std::string& path, std::size_t max_bytes) {
@@ -180,6 +182,18 @@ cv::Mat ReadCameraImage(const std::string& path, cv::Size expected) {
 cv::Mat DecodeCameraImage(const std::string& bytes, const std::string& path, cv::Size expected,
                           bool quiet) {
   if (bytes.empty()) throw ConfigError(path + ": not a readable PNG/JPEG image (empty file)");
+  // The declared size first: the decoder would allocate it before reading a pixel.
+  const ImageHeader h = ReadImageHeader(bytes, path);
+  const std::string declared = std::to_string(h.width) + "x" + std::to_string(h.height);
+  if (h.width > kMaxImageSide || h.height > kMaxImageSide) {
+    throw ConfigError(path + ": image is " + declared + " (" + h.format + " header), over the " +
+                      std::to_string(kMaxImageSide) + "x" + std::to_string(kMaxImageSide) +
+                      " limit");
+  }
+  if (h.width != expected.width || h.height != expected.height) {
+    throw ConfigError(path + ": image is " + declared + ", calibration is " +
+                      std::to_string(expected.width) + "x" + std::to_string(expected.height));
+  }
   const cv::Mat raw(1, static_cast<int>(bytes.size()), CV_8U, const_cast<char*>(bytes.data()));
   cv::Mat img;
   try {

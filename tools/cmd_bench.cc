@@ -8,6 +8,7 @@
 #include "bench/bench.h"
 #include "bench/drill.h"
 #include "bench/posture.h"
+#include "bench/progress.h"
 #include "bench/summary.h"
 #include "bench/sweep.h"
 #include "io/files.h"
@@ -27,7 +28,7 @@ struct BenchArgs {
   match::MatchOptions cli;  // values given on the command line
   int matches = 10, jobs = 1;
   std::uint64_t seed = 1;
-  std::string out, shard, sweep, plot, config;
+  std::string out, shard, sweep, plot, config, rss_log;
   DrillKind drill = DrillKind::kShoot;
   bool json = false, resume = false, check_invariants = false;
   bench::Plant plant = bench::Plant::kDynamic;
@@ -98,6 +99,9 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
       c->add_flag("--check-invariants", a->check_invariants,
                   "goal-rate bench: check the invariants of docs/RELIABILITY.md every frame; "
                   "a violation stops the bench (exit 1) naming the match");
+  auto* o_rss = c->add_option("--rss-log", a->rss_log,
+                              "goal-rate bench: a line 'matches_ended rss_kB' as each match ends "
+                              "(resident memory, for soaks)");
   auto* o_shard = c->add_option("--shard", a->shard, "run shard i/N only (0 <= i < N)");
   c->add_option("--config", a->config, "YAML match config (scenario schema, no expect)");
   c->add_flag("--json", a->json, "print the summary as JSON");
@@ -121,6 +125,7 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
       Refuse((drill || sweep) && o_resume->count(), "--resume applies to the goal-rate bench only");
       Refuse((drill || sweep) && o_inv->count(),
              "--check-invariants applies to the goal-rate bench only");
+      Refuse((drill || sweep) && o_rss->count(), "--rss-log applies to the goal-rate bench only");
       Refuse(drill && o_matches->count(), "--matches does not apply to --drill (use --trials)");
       Refuse(!drill && (o_trials->count() || o_limit->count()),
              "--trials and --time-limit apply to --drill only");
@@ -157,7 +162,8 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
       inputs.push_back(a->config);
       io::CheckOutputPath("--out", a->out, inputs);
       io::CheckOutputPath("--plot", a->plot, inputs, /*image=*/true);
-      io::CheckDistinctOutputs({{"--out", a->out}, {"--plot", a->plot}});
+      io::CheckOutputPath("--rss-log", a->rss_log, inputs);
+      io::CheckDistinctOutputs({{"--out", a->out}, {"--plot", a->plot}, {"--rss-log", a->rss_log}});
 
       // Drills compare the home and the away controller (with their gains and rules).
       std::vector<bench::DrillEntry> entries = {
@@ -301,15 +307,30 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
       }
 
       std::vector<io::Record> records;
+      // Resident memory as each match ends, to show it flat over a long soak.
+      std::unique_ptr<std::FILE, int (*)(std::FILE*)> rss(nullptr, &std::fclose);
+      if (!a->rss_log.empty()) {
+        rss.reset(std::fopen(a->rss_log.c_str(), "wb"));
+        if (!rss) throw io::ConfigError("--rss-log " + a->rss_log + ": cannot open for writing");
+      }
+      int ended = 0;
+      const bench::RecordSink sink = [&](const io::Record&) {
+        if (!rss) return;
+        ++ended;
+        if (std::fprintf(rss.get(), "%d %ld\n", ended, bench::ResidentKb()) < 0 ||
+            std::fflush(rss.get()) != 0) {
+          throw io::ConfigError("--rss-log " + a->rss_log + ": write failed");
+        }
+      };
       if (!a->out.empty()) {
-        const bench::BenchFileRun fr = bench::RunBenchToFile(b, a->out, a->resume);
+        const bench::BenchFileRun fr = bench::RunBenchToFile(b, a->out, a->resume, sink);
         if (a->resume) {
           std::fprintf(stderr, "bench: %s: %d records kept, %d matches played\n", a->out.c_str(),
                        fr.reused, fr.played);
         }
         records = fr.records;
       } else {
-        records = bench::RunBench(b);
+        records = bench::RunBench(b, sink);
       }
       // Every match of the shard is in `records` now (RunBenchToFile checked the kept
       // ones against this run), so none of the shard's is missing; the other shards'

@@ -65,4 +65,15 @@ refused "bad.yaml:2: gains:" --home-config "$dir/bad.yaml"
 printf 'Engine: broken\n' > "$dir/broken.fll"
 refused "broken.fll" --fll "$dir/broken.fll"
 refused "--fll: no fuzzy side" --home proportional --fll "$dir/broken.fll"
+# --rss-log: one line per match ended, counting 1..N, with this process's resident
+# memory (the binary links OpenCV and Box2D: well over 10 MB, under 4 GB).
+refused "--rss-log applies to the goal-rate bench only" --drill shoot --rss-log "$dir/rss.txt"
+refused "same file as --out" --matches 2 --out "$dir/r.jsonl" --rss-log "$dir/r.jsonl"
+"$bin" bench --matches 3 --duration 1 --jobs 2 --rss-log "$dir/rss.txt" > /dev/null
+python3 - "$dir/rss.txt" <<'PY'
+import sys
+rows = [tuple(map(int, line.split())) for line in open(sys.argv[1])]
+assert [r[0] for r in rows] == [1, 2, 3], rows
+assert all(10_000 < r[1] < 4_000_000 for r in rows), rows
+PY
 echo "bench options: ok"

@@ -36,6 +36,19 @@ def png(width, height, color_type, bit_depth=8):
     return b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", ihdr) + chunk(b"IDAT", raw) + chunk(b"IEND", b"")
 
 
+def png_header(width, height):
+    """A PNG's signature and IHDR chunk only: the size it declares, no pixels."""
+    ihdr = struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0)
+    return (b"\x89PNG\r\n\x1a\n" + struct.pack(">I", len(ihdr)) + b"IHDR" + ihdr
+            + struct.pack(">I", zlib.crc32(b"IHDR" + ihdr)))
+
+
+def jpeg_header(width, height):
+    """SOI, a baseline frame header (SOF0) declaring the size, EOI: no scan."""
+    sof = struct.pack(">BHHB", 8, height, width, 3) + b"\x01\x11\x00\x02\x11\x00\x03\x11\x00"
+    return b"\xff\xd8\xff\xc0" + struct.pack(">H", len(sof) + 2) + sof + b"\xff\xd9"
+
+
 def points_yaml(pairs):
     return "points:\n" + "".join(
         "  - {u: %g, v: %g, x: %g, y: %g}\n" % p for p in pairs)
@@ -203,6 +216,15 @@ CASES = [
          files={"c.yaml": CALIB, "f.png": png(1, 1, 2)}),
     Case("camera", "image: 10000x10000", "detect --calib {d}/c.yaml {d}/f.png", "f.png: image is 10000x10000",
          files={"c.yaml": CALIB, "f.png": png(10000, 10000, 2)}),
+    Case("camera", "image: PNG header declaring 100000x70000", "detect --calib {d}/c.yaml {d}/f.png",
+         "f.png: image is 100000x70000 (PNG header), over the 8192x8192 limit",
+         files={"c.yaml": CALIB, "f.png": png_header(100000, 70000)}),
+    Case("camera", "image: JPEG header declaring 65535x60000", "detect --calib {d}/c.yaml {d}/f.jpg",
+         "f.jpg: image is 65535x60000 (JPEG header), over the 8192x8192 limit",
+         files={"c.yaml": CALIB, "f.jpg": jpeg_header(65535, 60000)}),
+    Case("camera", "image: JPEG without a frame header", "detect --calib {d}/c.yaml {d}/f.jpg",
+         "f.jpg: not a readable PNG/JPEG image (JPEG without a frame header)",
+         files={"c.yaml": CALIB, "f.jpg": b"\xff\xd8\xff\xd9"}),
     Case("camera", "image: grayscale", "detect --calib {d}/c.yaml {d}/f.png", "f.png: grayscale image",
          files={"c.yaml": CALIB, "f.png": png(640, 480, 0)}),
     Case("camera", "image: alpha channel", "detect --calib {d}/c.yaml {d}/f.png", "f.png: image has an alpha channel",
