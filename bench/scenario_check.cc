@@ -48,6 +48,33 @@ void ScenarioProbe::OnFrame(const FrameInfo& info) {
       if (d >= -0.002 && !contact_s_) contact_s_ = info.time_s;
     }
   }
+  // Faults: frames until the ball is measured again after each injected burst.
+  if (info.burst_dropped) {
+    if (!in_burst_) ++bursts_;
+    in_burst_ = true;
+    if (waiting_) worst_reacquire_ = std::max(worst_reacquire_, *waiting_);
+    waiting_.reset();  // a new burst before re-acquiring: counted from its end
+  } else {
+    if (in_burst_) waiting_ = 0;
+    in_burst_ = false;
+    if (waiting_) {
+      if (info.ball_measured) {
+        worst_reacquire_ = std::max(worst_reacquire_, *waiting_);
+        waiting_.reset();
+      } else {
+        ++*waiting_;
+      }
+    }
+  }
+  for (int i = 0; i < kNumRobots; ++i) {
+    if (!info.battery_out[i]) continue;
+    const Vec2 p{w.robots[i].pose.x, w.robots[i].pose.y};
+    if (!battery_at_[i]) {
+      battery_at_[i] = p;
+      ++batteries_out_;
+    }
+    battery_moved_m_ = std::max(battery_moved_m_, Norm(p - *battery_at_[i]));
+  }
   if (const std::optional<int> who = touch_.OnFrame(w)) {
     auto& t = touch_s_[static_cast<int>(RobotAt(*who).team)];
     if (!t) t = info.time_s;
@@ -167,6 +194,21 @@ ScenarioOutcome Evaluate(const Scenario& s, const MatchResult& r, const Scenario
     out.checks.push_back({"robot_overlap_mm_below", mm < *e.robot_overlap_mm_below,
                           "deepest overlap " + fmt(mm) + " mm (negative: a gap; limit " +
                               fmt(*e.robot_overlap_mm_below) + ")"});
+  }
+  if (e.reacquire_within_frames) {
+    const int worst = probe.worst_reacquire_frames();
+    out.checks.push_back({"reacquire_within_frames",
+                          probe.bursts() > 0 && worst <= *e.reacquire_within_frames,
+                          std::to_string(probe.bursts()) + " drop bursts, ball measured again " +
+                              std::to_string(worst) + " frames after one at most (limit " +
+                              std::to_string(*e.reacquire_within_frames) + ")"});
+  }
+  if (e.battery_out_moves_below_m) {
+    const double m = probe.battery_out_moved_m();
+    out.checks.push_back(
+        {"battery_out_moves_below_m", probe.batteries_out() > 0 && m < *e.battery_out_moves_below_m,
+         std::to_string(probe.batteries_out()) + " batteries out, farthest moved after " + fmt(m) +
+             " m (limit " + fmt(*e.battery_out_moves_below_m) + ")"});
   }
   if (e.robots_stay_inside) {
     out.checks.push_back({"robots_stay_inside", probe.robots_inside(),

@@ -2,6 +2,7 @@
 // Scenario checks: an observer that watches a match for the expectations that
 // need per-frame ground truth, and the evaluation of a finished match.
 
+#include <algorithm>
 #include <array>
 #include <optional>
 #include <string>
@@ -46,6 +47,17 @@ class ScenarioProbe : public match::MatchObserver {
   std::optional<double> first_contact_s() const { return contact_s_; }
   /// Deepest overlap of two robot bodies over the match (m; <= 0: never overlapped).
   double max_overlap_m() const { return max_overlap_m_; }
+  /// Injected drop bursts seen (runs of burst-dropped frames).
+  int bursts() const { return bursts_; }
+  /// The most frames any burst's end waited for the ball to be measured again (a wait
+  /// still open at the end counts as far as it got).
+  int worst_reacquire_frames() const {
+    return waiting_ ? std::max(worst_reacquire_, *waiting_) : worst_reacquire_;
+  }
+  /// Robots whose battery went out.
+  int batteries_out() const { return batteries_out_; }
+  /// The farthest any of them got from where it was when its battery went out (m).
+  double battery_out_moved_m() const { return battery_moved_m_; }
 
  private:
   Expectations e_;
@@ -59,6 +71,13 @@ class ScenarioProbe : public match::MatchObserver {
   std::string outside_detail_;
   std::optional<double> contact_s_;
   double max_overlap_m_ = -1e9;
+  bool in_burst_ = false;
+  int bursts_ = 0;
+  std::optional<int> waiting_;  // frames since the last burst ended without the ball
+  int worst_reacquire_ = 0;
+  std::array<std::optional<Vec2>, kNumRobots> battery_at_{};
+  int batteries_out_ = 0;
+  double battery_moved_m_ = 0.0;
 };
 
 /// One check's outcome.

@@ -8,6 +8,7 @@
 
 #include "common/hash.h"
 #include "io/files.h"
+#include "io/scenario_io.h"
 
 #ifndef SB_VERSION
 #define SB_VERSION "unknown"
@@ -123,7 +124,7 @@ json RunJson(const match::MatchOptions& o, std::uint64_t base_seed, std::int64_t
   // Exact values (no rounding): two runs that differ by an ulp are different runs.
   const auto Exact = [](const std::optional<double>& v) { return v ? json(*v) : json(nullptr); };
   const match::CameraOverrides& c = o.camera;
-  return {
+  json run = {
       {"version", ProgramVersion()},
       {"base_seed", base_seed},
       {"matches", matches},
@@ -158,6 +159,17 @@ json RunJson(const match::MatchOptions& o, std::uint64_t base_seed, std::int64_t
       {"controllers",
        {{"home", SettingsJson(o.settings[0])}, {"away", SettingsJson(o.settings[1])}}},
       {"config_hash", config_hash ? json(Hex(*config_hash)) : json(nullptr)}};
+  // Only when set, so the records of runs without faults are as before.
+  if (o.faults.Any()) {
+    json battery = json::object();
+    for (int i = 0; i < kNumRobots; ++i) {
+      if (o.faults.battery_out_s[i]) battery[RobotName(RobotAt(i))] = *o.faults.battery_out_s[i];
+    }
+    run["faults"] = {{"drop_burst_per_s", o.faults.drop_burst_per_s},
+                     {"drop_burst_frames", o.faults.drop_burst_frames},
+                     {"battery_out_s", battery}};
+  }
+  return run;
 }
 
 json ToJson(const Record& rec, bool timing) {

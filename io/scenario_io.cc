@@ -171,6 +171,12 @@ void ReadExpectations(StrictMap& e, TeamColor test_team, Expectations* x) {
   GetOptional(e, "free_ball_within_s", &x->free_ball_within_s, 0.0, 1e5);
   GetOptional(e, "robot_contact_within_s", &x->robot_contact_within_s, 1e-3, 1e5);
   GetOptional(e, "robot_overlap_mm_below", &x->robot_overlap_mm_below, 0.0, 100.0);
+  if (e.Has("reacquire_within_frames")) {
+    int n = 0;
+    GetChecked(e, "reacquire_within_frames", &n, 0, 100000);
+    x->reacquire_within_frames = n;
+  }
+  GetOptional(e, "battery_out_moves_below_m", &x->battery_out_moves_below_m, 0.0, 10.0);
   e.Get("robots_stay_inside", &x->robots_stay_inside);
   const bool has_reach = e.Has("robot_reaches_pose_within_s");
   const YAML::Node reach = e.Raw("robot_reaches_pose_within_s");
@@ -328,6 +334,20 @@ void ReadMatchOptions(StrictMap& m, MatchOptions* o) {
     }
     GetChecked(n, "drop_rate", &o->truth_noise.drop_rate, 0.0, 0.95);
     n.Finish();
+  }
+  {
+    StrictMap f = m.Child("faults");
+    GetChecked(f, "drop_burst_per_s", &o->faults.drop_burst_per_s, 0.0, 100.0);
+    GetChecked(f, "drop_burst_frames", &o->faults.drop_burst_frames, 0, 100000);
+    if (o->faults.drop_burst_per_s > 0.0 && o->faults.drop_burst_frames < 1) {
+      f.Fail(f.Raw("drop_burst_per_s"), "drop_burst_per_s", "needs drop_burst_frames >= 1");
+    }
+    StrictMap b = f.Child("battery_out_s");  // {robot name: time}
+    for (int i = 0; i < kNumRobots; ++i) {
+      GetOptional(b, RobotName(RobotAt(i)), &o->faults.battery_out_s[i], 0.0, 86400.0);
+    }
+    b.Finish();
+    f.Finish();
   }
   // Start placement: kickoff by default; listing robots or a ball places them
   // exactly and leaves the unlisted robots off the pitch (unless start: kickoff).

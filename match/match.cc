@@ -139,6 +139,7 @@ struct MatchRunner::Impl {
         observer(obs_),
         sim(cfg.sim),
         noise_rng(Derive(seed, kTruthNoiseSeedStream)),
+        fault_rng(Derive(seed, kFaultSeedStream)),
         queue(Commands{}),
         shots(cfg.sim.field, cfg.sim.ball) {
     Validate(o);
@@ -243,6 +244,8 @@ struct MatchRunner::Impl {
   std::array<bool, 2> external{};
   Commands external_cmds{};
   Rng noise_rng;
+  Rng fault_rng;
+  int burst_left = 0;  // frames still to drop in the current injected burst
   LatencyQueue<Commands> queue;
   ShotCounter shots;
   std::int64_t period = 0, latency = 0, end_tick = 0;
@@ -261,6 +264,11 @@ struct MatchRunner::Impl {
   controller::Observation obs;
   Commands cmds{};
   Estimates est;
+
+  bool BatteryOut(int i, double t) const {
+    const auto& at = o.faults.battery_out_s[i];
+    return at && t >= *at;
+  }
 };
 
 void MatchRunner::Impl::Sense() {
@@ -271,6 +279,16 @@ void MatchRunner::Impl::Sense() {
   info.tick = tick;
   info.time_s = t;
   info.truth = &w;
+  // Injected faults: a burst starts with probability rate * T per frame (one draw per
+  // frame, so the stream does not depend on the state); battery-out flags.
+  const Faults& faults = o.faults;
+  if (faults.drop_burst_per_s > 0.0) {
+    const bool start = Uniform(fault_rng, 0.0, 1.0) < faults.drop_burst_per_s * 1e-3 * period;
+    if (burst_left == 0 && start) burst_left = faults.drop_burst_frames;
+  }
+  info.burst_dropped = burst_left > 0;
+  if (burst_left > 0) --burst_left;
+  for (int i = 0; i < kNumRobots; ++i) info.battery_out[i] = BatteryOut(i, t);
 
   // 1. Measure: a camera frame through the vision pipeline, or noisy truth.
   overlay.release();
@@ -287,6 +305,8 @@ void MatchRunner::Impl::Sense() {
         cfg.windowed_render && !want_frames ? vis->pipeline.PlannedWindows(hint) : std::nullopt;
     camera::Frame frame =
         windows ? vis->renderer.RenderWindows(w, *windows) : vis->renderer.Render(w);
+    // An injected burst drops a rendered frame, so the renderer's stream stays as without it.
+    if (info.burst_dropped) frame.dropped = true;
     if (!frame.dropped) {
       det = vis->pipeline.Process(frame.bgr, t, hint, &frame.valid);
       if (det->incomplete) {
@@ -316,7 +336,7 @@ void MatchRunner::Impl::Sense() {
     std::array<Pose2, kNumRobots> rn{};
     for (auto& n : rn)
       n = {Gaussian(noise_rng) * s, Gaussian(noise_rng) * s, Gaussian(noise_rng) * sh};
-    if (!dropped) {
+    if (!dropped && !info.burst_dropped) {
       info.measured = true;
       info.ball_measured = Vec2{w.ball.pos.x + bx, w.ball.pos.y + by};
       for (int i = 0; i < kNumRobots; ++i) {
@@ -468,7 +488,12 @@ PeriodEvents MatchRunner::Impl::Advance() {
   PeriodEvents events;
   for (std::int64_t k = 0; k < period && w.tick < end_tick; ++k) {
     const Vec2 ball_before = w.ball.pos;
-    const sim::StepEvents ev = sim.Step(queue.At(w.tick));
+    // Battery out acts on the physics tick: commands already queued get no power either.
+    Commands drive = queue.At(w.tick);
+    for (int i = 0; i < kNumRobots; ++i) {
+      if (BatteryOut(i, TickToSeconds(w.tick))) drive[i] = {};
+    }
+    const sim::StepEvents ev = sim.Step(drive);
     const double te = TickToSeconds(w.tick);
     if (ev.goal_for) {
       res.goals.push_back({te, *ev.goal_for, ball_before});

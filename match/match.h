@@ -25,6 +25,7 @@ namespace sb::match {
 enum SeedStream : std::uint64_t {
   kCameraSeedStream = 2,      ///< the renderer's noise, flicker, drops
   kTruthNoiseSeedStream = 3,  ///< truth-mode measurement noise
+  kFaultSeedStream = 4,       ///< injected faults (drop bursts)
 };
 
 /// Every module's configuration for one match, consistent with each other

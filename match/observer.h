@@ -20,7 +20,9 @@ struct FrameInfo {
   double time_s = 0.0;                ///< capture time
   const WorldState* truth = nullptr;  ///< ground truth at the capture tick
   bool measured = false;              ///< a frame was processed (not dropped)
-  std::optional<Vec2> ball_measured;  ///< vision / noisy-truth ball
+  bool burst_dropped = false;         ///< dropped by an injected burst (MatchOptions::faults)
+  std::array<bool, kNumRobots> battery_out{};  ///< robots whose battery is out (faults)
+  std::optional<Vec2> ball_measured;           ///< vision / noisy-truth ball
   std::array<std::optional<Pose2>, kNumRobots> robots_measured;  ///< per RobotIndex
   BallState ball_estimate;                                       ///< predictor estimate at time_s
   Vec2 ball_predicted;                                           ///< predictor at time_s + latency

@@ -29,6 +29,21 @@ void Validate(const MatchOptions& o) {
   if (o.forecast_steps < 0 || o.forecast_steps > 1000) {
     throw std::invalid_argument("forecast_steps must be 0..1000");
   }
+  const Faults& f = o.faults;
+  if (!(f.drop_burst_per_s >= 0.0) || !(f.drop_burst_per_s <= 100.0)) {
+    throw std::invalid_argument("faults.drop_burst_per_s must be in [0, 100]");
+  }
+  if (f.drop_burst_frames < 0 || f.drop_burst_frames > 100000) {
+    throw std::invalid_argument("faults.drop_burst_frames must be 0..100000");
+  }
+  if (f.drop_burst_per_s > 0.0 && f.drop_burst_frames < 1) {
+    throw std::invalid_argument("faults.drop_burst_per_s needs drop_burst_frames >= 1");
+  }
+  for (const auto& b : f.battery_out_s) {
+    if (b && !(*b >= 0.0 && *b <= 86400.0)) {
+      throw std::invalid_argument("faults.battery_out_s must be in [0, 86400]");
+    }
+  }
   for (const auto& s : o.settings) s.gains.Validate();
   for (const auto& r : o.initial.robots) {
     if (r.id.id < 0 || r.id.id >= kRobotsPerTeam)

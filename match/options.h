@@ -47,6 +47,23 @@ struct TruthNoise {
   double drop_rate = 0.0;                   ///< probability a frame yields no measurement
 };
 
+/// Faults injected into a match (issue 13). Seeded from the match seed on their own
+/// stream, so a match without faults plays exactly as before.
+struct Faults {
+  double drop_burst_per_s = 0.0;  ///< bursts of dropped frames start at this rate (per second)
+  int drop_burst_frames = 0;      ///< consecutive frames each burst drops (both modes)
+  /// Battery out: from this match time on, the robot's wheels get no drive (commanded 0,
+  /// so its motors brake; the body stays on the pitch). Indexed by RobotIndex.
+  std::array<std::optional<double>, kNumRobots> battery_out_s{};
+  /// True when any fault is configured.
+  bool Any() const {
+    for (const auto& b : battery_out_s) {
+      if (b) return true;
+    }
+    return drop_burst_per_s > 0.0;
+  }
+};
+
 /// One robot's starting placement in a scenario.
 struct RobotSetup {
   RobotId id;                                ///< which robot
@@ -97,6 +114,7 @@ struct MatchOptions {
   bool yellow_defends_left = true;  ///< yellow's goal is at x < 0
   int forecast_steps = 30;          ///< ball forecast points per observation
   InitialState initial;             ///< start placement
+  Faults faults;                    ///< injected faults (none by default)
 };
 
 /// Throws std::invalid_argument naming the first bad field.

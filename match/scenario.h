@@ -43,6 +43,12 @@ struct Expectations {
   std::vector<PoseWithin> reach;                 ///< robot_reaches_pose_within_s
   std::optional<double> robot_contact_within_s;  ///< two robots touch (within 2 mm) by then
   std::optional<double> robot_overlap_mm_below;  ///< robot bodies never overlap this much
+  /// Faults: after every injected drop burst the ball is measured again within this many
+  /// frames (0 = the first frame after it); fails when no burst happened.
+  std::optional<int> reacquire_within_frames;
+  /// Faults: each robot whose battery went out moves less than this from where it was
+  /// then, to the end; fails when no battery went out.
+  std::optional<double> battery_out_moves_below_m;
   bool robots_stay_inside = true;  ///< invariant: every robot on the pitch (sim::InsidePitch)
 };
 

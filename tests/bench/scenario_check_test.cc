@@ -72,5 +72,57 @@ TEST(ScenarioCheckTest, ProbeSeesReachedPoseAndRobotsLeavingThePitch) {
   EXPECT_FALSE(probe.robots_inside());
 }
 
+// Fault checks from synthetic frames: frames to re-acquire after each burst, and how
+// far a robot with a dead battery moves; both fail when the fault never happened.
+TEST(ScenarioCheckTest, FaultChecksCountReacquisitionAndBatteryDrift) {
+  Scenario s = ParseScenario(
+      "expect: {reacquire_within_frames: 2, battery_out_moves_below_m: 0.05}\n", "f.yaml");
+  EXPECT_EQ(s.expect.reacquire_within_frames, 2);
+  ScenarioProbe none(s.expect, FieldGeometry{}, RobotParams{});
+  MatchResult r;
+  r.home.color = TeamColor::kYellow;
+  r.away.color = TeamColor::kBlue;
+  ScenarioOutcome o = Evaluate(s, r, none);
+  EXPECT_FALSE(o.expectations_met);  // no burst, no battery out: nothing was shown
+  ASSERT_EQ(o.checks.size(), 3u);
+  EXPECT_FALSE(o.checks[0].passed);
+  EXPECT_FALSE(o.checks[1].passed);
+
+  ScenarioProbe probe(s.expect, FieldGeometry{}, RobotParams{});
+  WorldState w;
+  for (auto& rb : w.robots) rb.active = false;
+  w.robots[1].active = true;
+  FrameInfo info;
+  info.truth = &w;
+  // Burst of 2 frames, ball back on the 3rd frame after it (2 frames waited); then a
+  // burst whose ball returns at once. The battery of robot 1 goes out at frame 1.
+  const std::vector<std::pair<bool, bool>> frames = {// (burst dropped, ball measured)
+                                                     {false, true},  {true, false},  {true, false},
+                                                     {false, false}, {false, false}, {false, true},
+                                                     {true, false},  {false, true}};
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    info.burst_dropped = frames[k].first;
+    info.ball_measured = frames[k].second ? std::optional<Vec2>(Vec2{0, 0}) : std::nullopt;
+    info.battery_out[1] = k >= 1;
+    w.robots[1].pose = {0.01 * static_cast<double>(k), 0.0, 0.0};  // 1 cm a frame
+    probe.OnFrame(info);
+  }
+  EXPECT_EQ(probe.bursts(), 2);
+  EXPECT_EQ(probe.worst_reacquire_frames(), 2);
+  EXPECT_EQ(probe.batteries_out(), 1);
+  EXPECT_NEAR(probe.battery_out_moved_m(), 0.06, 1e-12);  // frames 1..7
+  o = Evaluate(s, r, probe);
+  EXPECT_TRUE(o.checks[0].passed) << o.checks[0].measured;
+  EXPECT_FALSE(o.checks[1].passed) << o.checks[1].measured;  // 6 cm >= 5 cm
+  // A wait still open at the end counts as far as it got.
+  info.battery_out[1] = true;
+  for (int k = 0; k < 4; ++k) {
+    info.burst_dropped = k == 0;
+    info.ball_measured = std::nullopt;
+    probe.OnFrame(info);
+  }
+  EXPECT_EQ(probe.worst_reacquire_frames(), 3);
+}
+
 }  // namespace
 }  // namespace sb::bench

@@ -116,5 +116,29 @@ TEST(ScenarioIoTest, EveryShippedScenarioLoads) {
   EXPECT_GE(n, 15);
 }
 
+TEST(ScenarioIoTest, FaultsAreReadAndCheckedWithTheirLine) {
+  const Scenario s = ParseScenario(
+      "faults:\n  drop_burst_per_s: 0.5\n  drop_burst_frames: 8\n"
+      "  battery_out_s: {blue2: 3.5, yellow0: 0}\n",
+      "f.yaml");
+  EXPECT_EQ(s.options.faults.drop_burst_per_s, 0.5);
+  EXPECT_EQ(s.options.faults.drop_burst_frames, 8);
+  EXPECT_EQ(s.options.faults.battery_out_s[RobotIndex({TeamColor::kBlue, 2})], 3.5);
+  EXPECT_EQ(s.options.faults.battery_out_s[RobotIndex({TeamColor::kYellow, 0})], 0.0);
+  EXPECT_FALSE(s.options.faults.battery_out_s[RobotIndex({TeamColor::kYellow, 1})]);
+  EXPECT_TRUE(s.options.faults.Any());
+  EXPECT_FALSE(ParseScenario("seed: 1\n", "n.yaml").options.faults.Any());
+  EXPECT_EQ(ErrorOf("faults: {drop_burst_per_s: 1}\n"),
+            "s.yaml:1: faults.drop_burst_per_s: needs drop_burst_frames >= 1");
+  EXPECT_EQ(ErrorOf("faults:\n  battery_out_s: {blue7: 1}\n"),
+            "s.yaml:2: faults.battery_out_s.blue7: unknown key");
+  EXPECT_NE(ErrorOf("faults: {drop_burst_per_s: -1, drop_burst_frames: 3}\n")
+                .find("s.yaml:1: faults.drop_burst_per_s: must be in [0, 100]"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("faults:\n  battery_out_s: {blue1: .nan}\n")
+                .find("s.yaml:2: faults.battery_out_s.blue1: must be in"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace sb::io

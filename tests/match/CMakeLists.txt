@@ -10,11 +10,12 @@ sb_add_test(match_loop_test SOURCES match_test.cc LIBS sb::match sb::io sb::repo
 set(SB_SCENARIOS_BOTH
   static_shot_right static_shot_left static_shot_wing rolling_intercept facing_away
   turn_in_place wall_bounce shot_around_goalkeeper goalkeeper_save ball_in_corner
-  extra_latency truth_noise zero_latency)
+  extra_latency truth_noise zero_latency fault_drop_bursts fault_battery_out)
 # Vision-mode scenarios need the camera.
 if(SB_WITH_OSMESA)
   list(APPEND SB_SCENARIOS_BOTH
-    vision_static_shot vision_heavy_noise vision_dropped_frames vision_tilted_camera)
+    vision_static_shot vision_heavy_noise vision_dropped_frames vision_tilted_camera
+    vision_drop_bursts)
 endif()
 set(SB_SCENARIOS_ONE kickoff free_ball robots_colliding head_on_goto)
 foreach(name ${SB_SCENARIOS_BOTH})
