@@ -6,6 +6,7 @@ add_library(sb_io
   controller_io.cc
   files.cc
   pattern_io.cc
+  image_header.cc
   record.cc
   rules_io.cc
   scenario_io.cc
