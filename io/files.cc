@@ -190,7 +190,7 @@ cv::Mat DecodeCameraImage(const std::string& bytes, const std::string& path, cv:
                       std::to_string(kMaxImageSide) + "x" + std::to_string(kMaxImageSide) +
                       " limit");
   }
-  if (h.width != expected.width || h.height != expected.height) {
+  if (!expected.empty() && (h.width != expected.width || h.height != expected.height)) {
     throw ConfigError(path + ": image is " + declared + ", calibration is " +
                       std::to_string(expected.width) + "x" + std::to_string(expected.height));
   }
