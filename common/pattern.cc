@@ -83,12 +83,6 @@ double PatternShape::MinorExtent() const {
   return kind == ShapeKind::kCircle ? length_m : std::min(length_m, width_m);
 }
 
-double PatternShape::Reach() const {
-  const double half_diag =
-      kind == ShapeKind::kCircle ? 0.5 * length_m : 0.5 * std::hypot(length_m, width_m);
-  return Norm(offset) + half_diag;
-}
-
 std::vector<std::string> IdColors(const RobotPattern& p) {
   std::vector<std::string> out;
   for (const auto& shapes : p.ids) {

@@ -8,6 +8,7 @@
 
 #include <array>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "common/types.h"
@@ -32,14 +33,19 @@ struct PatternShape {
   double Area() const;
   /// Smallest extent (rect: shorter side; circle: diameter).
   double MinorExtent() const;
-  /// Largest distance from the robot centre to a point of the shape.
-  double Reach() const;
   /// Exact equality.
   bool operator==(const PatternShape&) const = default;
 };
 
 /// Colour-class name of the ball; a team shape's class is its TeamName().
 inline constexpr const char* kBallClass = "ball";
+
+/// A well-formed colour-class name: lowercase letters, digits and _ (not empty). The
+/// vision's tables also reserve "none" for unclassified pixels.
+inline bool IsColorClassName(std::string_view name) {
+  return !name.empty() &&
+         name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") == std::string_view::npos;
+}
 
 /// A team's robots as the camera sees them.
 struct RobotPattern {

@@ -3,6 +3,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "common/pattern.h"
+
 namespace sb::io {
 namespace {
 
@@ -93,8 +95,7 @@ void ReadCameraConfig(StrictMap& map, camera::CameraConfig* config) {
           key == "surround" || key == "robot_top" || key == "robot_side") {
         continue;
       }
-      if (key.empty() ||
-          key.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos) {
+      if (!IsColorClassName(key)) {
         m.Fail(m.Raw(key), key, "a colour-class name is lowercase letters, digits and _");
       }
       cv::Vec3b bgr;

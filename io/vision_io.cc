@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "common/landmarks.h"
+#include "common/pattern.h"
 
 namespace sb::io {
 namespace {
@@ -226,8 +227,7 @@ vision::ColorClasses ParseColorClasses(StrictMap& map) {
   vision::ColorClasses c;
   for (const std::string& name : map.Keys()) {
     const YAML::Node node = map.Raw(name);
-    if (name.empty() || name == "none" ||
-        name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos) {
+    if (!IsColorClassName(name) || name == "none") {
       map.Fail(node, name, "a colour-class name is lowercase letters, digits and _ (not 'none')");
     }
     const vision::NamedColorClass* known = c.Get(name);
@@ -307,8 +307,7 @@ std::vector<vision::ClassSamples> LoadColorSamples(const std::string& path) {
   if (!root.IsMap() || root.size() == 0) top.Fail(root, "samples", "expected class: [points]");
   for (const std::string& name : top.Keys()) {
     const YAML::Node list = top.Raw(name);
-    if (name.empty() || name == "none" ||
-        name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos) {
+    if (!IsColorClassName(name) || name == "none") {
       top.Fail(list, name, "a colour-class name is lowercase letters, digits and _");
     }
     if (!list.IsSequence() || list.size() == 0 || list.size() > 100000) {

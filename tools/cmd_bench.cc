@@ -162,8 +162,7 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
       if (!a->shard.empty()) std::tie(b.shard_index, b.shard_count) = bench::ParseShard(a->shard);
       ApplyControllerOptions(*ctl, o_home->count() > 0, o_away->count() > 0, &b.match);
       b.match.patterns = ApplyPatternOptions(*pat, b.match.patterns);
-      match::Validate(b.match);
-      // Patterns against the camera, vision and physics, before any match.
+      // Options, and patterns against the camera, vision and physics, before any match.
       WithPatternFiles(*pat, [&] { return match::BuildMatchConfig(b.match); });
       std::vector<std::string> inputs = ControllerInputs(*ctl);
       inputs.push_back(a->config);

@@ -12,12 +12,9 @@
 
 namespace sb::tools {
 
-/// A pattern refused for the run it is used in (ConfigError: exit 2).
+/// Throws io::ConfigError (exit 2) for a pattern refused by the run it is used in;
+/// defined in the .cc, which keeps io/ out of this header.
 [[noreturn]] void ThrowPatternError(const std::string& message);
-/// Throws through ThrowPatternError (keeps io/ out of this header).
-struct PatternError {
-  [[noreturn]] explicit PatternError(const std::string& message) { ThrowPatternError(message); }
-};
 
 /// The parsed options.
 struct PatternArgs {
@@ -54,7 +51,7 @@ auto WithPatternFiles(const PatternArgs& a, F build) -> decltype(build()) {
     if (yellow && !a.yellow.empty()) from = "--yellow-pattern " + a.yellow;
     if (blue && !a.blue.empty()) from = "--blue-pattern " + a.blue;
     if (from.empty()) throw;
-    throw PatternError(from + ": " + what);
+    ThrowPatternError(from + ": " + what);
   }
 }
 

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "common/pattern.h"
+
 namespace sb::vision {
 
 bool HsvRange::Contains(int h, int s, int v) const {
@@ -88,8 +90,7 @@ void ColorClasses::Validate() const {
   for (size_t i = 0; i < classes.size(); ++i) {
     const NamedColorClass& k = classes[i];
     const std::string name = "colors." + k.name;
-    if (k.name.empty() || k.name == "none" ||
-        k.name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos) {
+    if (!IsColorClassName(k.name) || k.name == "none") {
       throw std::invalid_argument(name +
                                   ": a class name is lowercase letters, digits and _ "
                                   "(not 'none')");

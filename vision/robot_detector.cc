@@ -33,17 +33,16 @@ RobotDetector::RobotDetector(const VisionConfig& config, const Calibration& cali
   for (const TeamColor tc : {TeamColor::kYellow, TeamColor::kBlue}) {
     const RobotPattern& p = config.patterns[static_cast<size_t>(tc)];
     const std::string who = std::string("pattern ") + p.name + " (" + TeamName(tc) + ")";
+    const ColorClass team_class = config.colors.Require(TeamName(tc), who);
     Team t{tc,
            p.robot_height_m,
            p.robot_size_m,
-           config.colors.Require(TeamName(tc), who),
+           team_class,
+           {team_class, p.team.offset},
            {},
            {},
-           {},
-           0,
            0,
            ScaleMap(calibration, p.robot_height_m)};
-    t.team = {t.team_class, p.team.offset};
     const auto limit = [&](ColorClass c, const PatternShape& s) {
       Limits& l = t.limits[c];
       const double side = SideOf(s);
@@ -60,13 +59,21 @@ RobotDetector::RobotDetector(const VisionConfig& config, const Calibration& cali
         const ColorClass c = config.colors.Require(s.color, who);
         t.ids[static_cast<size_t>(id)].push_back({c, s.offset});
         limit(c, s);
-        t.reach_m = std::max(t.reach_m, Norm(s.offset - p.team.offset));
       }
     }
-    t.reach_m += config.pair_tolerance_m;
     mask_ |= t.mask;
     teams_.push_back(std::move(t));
   }
+  // Constant per frame: the largest shape (blob size caps) and the full-frame seed
+  // spacing at the smaller of both patterns' scales.
+  double min_scale = std::numeric_limits<double>::infinity();
+  for (const Team& t : teams_) {
+    min_scale = std::min(min_scale, t.scale.min_px_per_m());
+    for (const Limits& l : t.limits) {
+      if (l.used) max_side_m_ = std::max(max_side_m_, l.max_side_m);
+    }
+  }
+  patch_step_full_ = config.patch_seed_fraction * min_minor_m_ * min_scale;
 }
 
 cv::Rect RobotDetector::WindowAt(const Pose2& last, TeamColor team) const {
@@ -159,10 +166,6 @@ int RobotDetector::Fit(const BlobFinder& finder, const std::vector<int>& ids,
             }
             om = (1.0 / n) * om;
             mm = (1.0 / n) * mm;
-            if (obs.size() == 2) {
-              om = 0.5 * (obs[0] + obs[1]);
-              mm = 0.5 * (model[0] + model[1]);
-            }
             double theta;
             if (obs.size() == 2) {
               const Vec2 d = obs[1] - obs[0], e = model[1] - model[0];
@@ -227,22 +230,12 @@ std::array<RobotDetection, kNumRobots> RobotDetector::Detect(
     BlobFinder* finder, const std::array<RobotDetection, kNumRobots>& last) const {
   std::array<RobotDetection, kNumRobots> out;
   for (int i = 0; i < kNumRobots; ++i) out[i].id = RobotAt(i);
-  // Scales at both patterns' heights: the larger (nearer the camera) bounds blob sizes,
-  // the smaller spaces the seeds.
-  double max_side_m = 0;
-  for (const Team& t : teams_) {
-    for (const Limits& l : t.limits) {
-      if (l.used) max_side_m = std::max(max_side_m, l.max_side_m);
-    }
-  }
-  double min_scale = std::numeric_limits<double>::infinity();
-  for (const Team& t : teams_) min_scale = std::min(min_scale, t.scale.min_px_per_m());
-  const double patch_step_full = config_.patch_seed_fraction * min_minor_m_ * min_scale;
-  // Growing stops at four times the largest shape the search area can show.
+  // Growing stops at four times the largest shape the search area can show (the
+  // larger of both patterns' scales: nearer the camera, bigger blobs).
   const auto max_area_in = [&](const cv::Rect& area) {
     double s = 0;
     for (const Team& t : teams_) s = std::max(s, t.scale.MaxPxPerM(area));
-    const double side = max_side_m * s;
+    const double side = max_side_m_ * s;
     return static_cast<int>(std::min(4.0 * config_.patch_max_area * side * side + 400.0, 1e9));
   };
   std::vector<int> ids;
@@ -269,7 +262,7 @@ std::array<RobotDetection, kNumRobots> RobotDetector::Detect(
     std::array<bool, kNumRobots> before{};
     for (int i = 0; i < kNumRobots; ++i) before[i] = out[i].found;
     const cv::Rect full({0, 0}, calib_.image_size());
-    finder->Find(full, patch_step_full, mask_, max_area_in(full));
+    finder->Find(full, patch_step_full_, mask_, max_area_in(full));
     std::vector<int> all;
     for (int b = 0; b < static_cast<int>(finder->blobs().size()); ++b) {
       if (mask_ & ClassBit(finder->blobs()[b].color)) all.push_back(b);

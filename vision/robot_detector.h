@@ -52,8 +52,7 @@ class RobotDetector {
     Shape team;
     std::array<std::vector<Shape>, kRobotsPerTeam> ids;
     std::array<Limits, kMaxColorClasses + 1> limits{};  // per colour class
-    double reach_m = 0;  // farthest ID shape from the team shape, plus tolerance
-    unsigned mask = 0;   // classes this team's shapes use
+    unsigned mask = 0;                                  // classes this team's shapes use
     ScaleMap scale;
   };
   struct Candidate;
@@ -66,9 +65,11 @@ class RobotDetector {
 
   VisionConfig config_;
   Calibration calib_;
-  std::vector<Team> teams_;  // index TeamColor
-  unsigned mask_ = 0;        // every class any pattern uses
-  double min_minor_m_ = 0;   // smallest shape extent of both patterns (seed spacing)
+  std::vector<Team> teams_;     // index TeamColor
+  unsigned mask_ = 0;           // every class any pattern uses
+  double min_minor_m_ = 0;      // smallest shape extent of both patterns (seed spacing)
+  double max_side_m_ = 0;       // largest shape (square of its area) of both patterns
+  double patch_step_full_ = 0;  // full-frame seed spacing, pixels
 };
 
 }  // namespace sb::vision

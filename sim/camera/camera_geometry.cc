@@ -206,9 +206,8 @@ void CameraConfig::Validate() const {
   Check(Finite(ball.radius_m) && ball.radius_m > 0, "ball.radius_m", "must be positive");
   for (size_t i = 0; i < palette.classes.size(); ++i) {
     const std::string& n = palette.classes[i].name;
-    Check(!n.empty() &&
-              n.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") == std::string::npos,
-          "palette.classes", "a class name is lowercase letters, digits and _");
+    Check(IsColorClassName(n), "palette.classes",
+          "a class name is lowercase letters, digits and _");
     for (size_t j = 0; j < i; ++j) {
       Check(palette.classes[j].name != n, "palette.classes." + n, "given twice");
     }
