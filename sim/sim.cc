@@ -664,3 +664,15 @@ StepEvents Sim::Step(const std::array<WheelCommand, kNumRobots>& commands) {
 }
 
 }  // namespace sb::sim
+
+// Box2D 2.4.1 times every step, collide, solve, TOI pass and island with b2Timer
+// (gettimeofday, about 55 clock reads a tick: a fifth of the tick on this VM) only to
+// fill b2World::GetProfile(), which soccerbench never reads, and Debian's build cannot
+// switch it off. These definitions replace the library's: libbox2d calls b2Timer
+// through its PLT, so the executable's symbols take precedence (ELF interposition).
+// The physics is untouched; tests/sim/box2d_timer_test.cc checks the replacement is
+// in effect (GetProfile() stays zero). Defined here, in a file every sim user links,
+// so that the linker always keeps them.
+b2Timer::b2Timer() : m_start_sec(0), m_start_usec(0) {}
+void b2Timer::Reset() {}
+float b2Timer::GetMilliseconds() const { return 0.0f; }
