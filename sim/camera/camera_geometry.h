@@ -45,7 +45,8 @@ double UndistortRadius(double rd, double k1, double k2);
 /// to distorted radius rd_max, so every pixel has exactly one undistorted point.
 bool DistortionMonotonic(double rd_max, double k1, double k2);
 
-/// Rasterises the static scene with OSMesa into an undistorted pinhole image
+/// Rasterises the static scene with OSMesa (in the soccerbench-scene child process,
+/// sim/camera/gl_client.h) into an undistorted pinhole image
 /// of size `size` with focal `f` and principal point (cx, cy) (pixels,
 /// OpenCV convention), supersampled `ss` times and box-filtered down. BGR.
 cv::Mat RenderStaticScene(const CameraConfig& config, const CameraGeometry& geom, cv::Size size,

@@ -1,4 +1,5 @@
 sb_add_test(camera_test
   SOURCES renderer_test.cc projection_test.cc imperfections_test.cc config_test.cc
-  LIBS sb::camera OpenCV::imgproc
+    scene_helper_test.cc
+  LIBS sb::camera sb_camera_gl_list OpenCV::imgproc
   LABELS camera)

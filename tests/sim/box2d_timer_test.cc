@@ -7,7 +7,6 @@
 #include <chrono>
 #include <thread>
 
-
 namespace {
 
 TEST(Box2dTimer, ReadsNoClock) {
@@ -32,8 +31,8 @@ TEST(Box2dTimer, StepProfileStaysZeroInsideTheLibrary) {
   for (int i = 0; i < 200; ++i) {
     world.Step(0.001f, 3, 2);
     const b2Profile& p = world.GetProfile();
-    total += p.step + p.collide + p.solve + p.solveInit + p.solveVelocity +
-             p.solvePosition + p.broadphase + p.solveTOI;
+    total += p.step + p.collide + p.solve + p.solveInit + p.solveVelocity + p.solvePosition +
+             p.broadphase + p.solveTOI;
   }
   EXPECT_EQ(total, 0.0f) << "Box2D's own b2Timer is in use: the clock is read every step";
   // The sim itself still moves (the replacement changed no physics).
