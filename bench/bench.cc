@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <mutex>
 #include <set>
 #include <sstream>
 
@@ -70,30 +71,34 @@ io::Record RunBenchMatch(const BenchOptions& b, std::int64_t index,
   return io::RecordFromJson(io::ToJson(rec));
 }
 
-std::vector<io::Record> RunBench(const BenchOptions& b, const std::vector<std::int64_t>& indices,
-                                 const RecordSink& on_record) {
+std::vector<match::MatchResult> RunBench(const BenchOptions& b,
+                                         const std::vector<std::int64_t>& indices,
+                                         const RecordSink& on_record) {
   if (b.matches < 1) throw std::invalid_argument("--matches must be >= 1");
   if (b.jobs < 1) throw std::invalid_argument("--jobs must be >= 1");
   ProgressLine progress(static_cast<int>(indices.size()));
   // One camera configuration for the whole bench: its scene, calibration and
   // colour table are built by the first match and shared by the others.
   const auto assets = std::make_shared<match::VisionAssetsCache>();
+  std::mutex sink_mutex;  // the sink is called serialised, in completion order
   auto run = [&](int k) {
     io::Record r = RunBenchMatch(b, indices[k], assets);
     std::ostringstream note;
     note << "last: " << r.result.home.goals << "-" << r.result.away.goals;
     progress.Tick(note.str());
-    return r;
+    if (on_record) {
+      std::lock_guard<std::mutex> lock(sink_mutex);
+      on_record(r);
+    }
+    return std::move(r.result);
   };
-  auto done = [&](int, const io::Record& r) {
-    if (on_record) on_record(r);
-  };
-  auto out = RunParallel<io::Record>(static_cast<int>(indices.size()), b.jobs, run, done);
+  auto out = RunParallel<match::MatchResult>(static_cast<int>(indices.size()), b.jobs, run,
+                                             [](int, const match::MatchResult&) {});
   progress.Finish();
   return out;
 }
 
-std::vector<io::Record> RunBench(const BenchOptions& b, const RecordSink& on_record) {
+std::vector<match::MatchResult> RunBench(const BenchOptions& b, const RecordSink& on_record) {
   return RunBench(b, ShardIndices(b.matches, b.shard_index, b.shard_count), on_record);
 }
 

@@ -55,12 +55,15 @@ io::Record RunBenchMatch(const BenchOptions& b, std::int64_t index,
 /// Called (serialised) with each record as its match ends, in completion order.
 using RecordSink = std::function<void(const io::Record&)>;
 
-/// Plays `indices` on b.jobs threads. Returns the records in index order.
-std::vector<io::Record> RunBench(const BenchOptions& b, const std::vector<std::int64_t>& indices,
-                                 const RecordSink& on_record = {});
+/// Plays `indices` on b.jobs threads. Returns the match results in index order: the
+/// whole records go to `on_record` only, so a long bench keeps a few hundred bytes a
+/// match, not each record's copy of the run identity (RunIdentity(b) is the same for all).
+std::vector<match::MatchResult> RunBench(const BenchOptions& b,
+                                         const std::vector<std::int64_t>& indices,
+                                         const RecordSink& on_record = {});
 
 /// Plays the shard's matches (ShardIndices).
-std::vector<io::Record> RunBench(const BenchOptions& b, const RecordSink& on_record = {});
+std::vector<match::MatchResult> RunBench(const BenchOptions& b, const RecordSink& on_record = {});
 
 /// Where a record came from, for messages ("file:line").
 struct SourcedRecord {

@@ -39,9 +39,7 @@ std::vector<SweepPoint> RunSweep(const SweepOptions& s) {
     } else {
       b.match.truth_noise.pos_sigma_m = 1e-3 * v;
     }
-    std::vector<match::MatchResult> results;
-    for (io::Record& r : RunBench(b)) results.push_back(std::move(r.result));
-    out.push_back({v, Summarize(std::move(results))});
+    out.push_back({v, Summarize(RunBench(b))});
   }
   return out;
 }

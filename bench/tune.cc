@@ -85,9 +85,7 @@ double TuneObjectiveValue(const TuneOptions& t, const match::ControllerSettings&
       b.matches = trials;
       b.jobs = t.jobs;
       b.seed = seed;
-      std::vector<match::MatchResult> rs;
-      for (io::Record& r : RunBench(b)) rs.push_back(std::move(r.result));
-      return -Summarize(std::move(rs)).difference.mean;
+      return -Summarize(RunBench(b)).difference.mean;
     }
   }
   throw std::invalid_argument("tune: unknown objective");

@@ -51,10 +51,8 @@ void PrintSummary(const bench::BenchSummary& s, bool json) {
   }
 }
 
-bench::BenchSummary SummaryOf(const std::vector<io::Record>& records,
+bench::BenchSummary SummaryOf(std::vector<match::MatchResult> results,
                               std::vector<std::int64_t> missing) {
-  std::vector<match::MatchResult> results;
-  for (const io::Record& r : records) results.push_back(r.result);
   bench::BenchSummary s = bench::Summarize(std::move(results));
   s.missing = std::move(missing);
   return s;
@@ -313,7 +311,7 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
         return 0;
       }
 
-      std::vector<io::Record> records;
+      std::vector<match::MatchResult> results;
       // Resident memory as each match ends, to show it flat over a long soak.
       std::unique_ptr<std::FILE, int (*)(std::FILE*)> rss(nullptr, &std::fclose);
       if (!a->rss_log.empty()) {
@@ -335,16 +333,17 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
           std::fprintf(stderr, "bench: %s: %d records kept, %d matches played\n", a->out.c_str(),
                        fr.reused, fr.played);
         }
-        records = fr.records;
+        for (const io::Record& r : fr.records) results.push_back(r.result);
       } else {
-        records = bench::RunBench(b, sink);
+        results = bench::RunBench(b, sink);
       }
       // Every match of the shard is in `records` now (RunBenchToFile checked the kept
       // ones against this run), so none of the shard's is missing; the other shards'
       // are not this process's to report (merge does).
-      PrintSummary(SummaryOf(records, {}), a->json);
+      const std::size_t played = results.size();
+      PrintSummary(SummaryOf(std::move(results), {}), a->json);
       if (b.check_invariants) {
-        std::fprintf(stderr, "invariants: 0 violations in %zu matches\n", records.size());
+        std::fprintf(stderr, "invariants: 0 violations in %zu matches\n", played);
       }
       return 0;
     };
@@ -364,9 +363,9 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
         }
       }
       std::vector<std::int64_t> missing = bench::CheckRecords(all);
-      std::vector<io::Record> records;
-      for (auto& s : all) records.push_back(std::move(s.record));
-      const bench::BenchSummary s = SummaryOf(records, missing);
+      std::vector<match::MatchResult> results;
+      for (auto& s : all) results.push_back(std::move(s.record.result));
+      const bench::BenchSummary s = SummaryOf(std::move(results), missing);
       PrintSummary(s, m->json);
       if (!missing.empty()) {
         std::fprintf(stderr, "merge: %zu of the run's matches are missing (first: %lld)\n",

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -55,12 +56,12 @@ TEST(BenchTest, ShardsKeepSwappedPairsTogetherAndCoverEveryMatchOnce) {
 // Over each swapped pair every controller kicks off two of the four halves
 // (before the fix the second half always went to blue: 3 of 4 for one side).
 TEST(BenchTest, EveryPairOfMatchesIsKickoffBalanced) {
-  const auto records = RunBench(Short(4));
-  ASSERT_EQ(records.size(), 4u);
+  const auto results = RunBench(Short(4));
+  ASSERT_EQ(results.size(), 4u);
   for (int pair = 0; pair < 2; ++pair) {
     std::map<ControllerKind, int> halves;
     for (int k = 0; k < 2; ++k) {
-      const match::MatchResult& r = records[2 * pair + k].result;
+      const match::MatchResult& r = results[2 * pair + k];
       ASSERT_EQ(r.half_kickoffs.size(), 2u);
       EXPECT_NE(r.half_kickoffs[0], r.half_kickoffs[1]) << "index " << r.index;
       for (TeamColor t : r.half_kickoffs) {
@@ -70,17 +71,32 @@ TEST(BenchTest, EveryPairOfMatchesIsKickoffBalanced) {
     EXPECT_EQ(halves[ControllerKind::kFuzzy], 2) << "pair " << pair;
     EXPECT_EQ(halves[ControllerKind::kProportional], 2) << "pair " << pair;
   }
-  const BenchSummary s = Summarize(Results(records));
+  const BenchSummary s = Summarize(results);
   EXPECT_EQ(s.home.halves_kicked_off, s.away.halves_kicked_off);
 }
 
 TEST(BenchTest, RecordsMinusTimingAreIdenticalForOneAndTwoJobs) {
   BenchOptions one = Short(4, 3.0), two = one;
   two.jobs = 2;
-  const auto a = RunBench(one), b = RunBench(two);
+  // Whole records, as the sink gets them (the returned results lack the run).
+  std::vector<io::Record> a, b;
+  const auto ra = RunBench(one, [&](const io::Record& r) { a.push_back(r); });
+  const auto rb = RunBench(two, [&](const io::Record& r) { b.push_back(r); });
+  auto by_index = [](const io::Record& x, const io::Record& y) {
+    return x.result.index < y.result.index;
+  };
+  std::sort(a.begin(), a.end(), by_index);
+  std::sort(b.begin(), b.end(), by_index);
+  ASSERT_EQ(a.size(), 4u);
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
     EXPECT_EQ(io::ToJson(a[i], false).dump(), io::ToJson(b[i], false).dump()) << i;
+    EXPECT_EQ(a[i].run, RunIdentity(one)) << i;
+    // The returned result is the record's.
+    io::Record from_return{a[i].run, ra[i]};
+    EXPECT_EQ(io::ToJson(from_return, false).dump(), io::ToJson(a[i], false).dump()) << i;
+    from_return.result = rb[i];
+    EXPECT_EQ(io::ToJson(from_return, false).dump(), io::ToJson(b[i], false).dump()) << i;
   }
   // And different matches do differ in more than their seed.
   io::json x = io::ToJson(a[0], false), y = io::ToJson(a[2], false);
