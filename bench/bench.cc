@@ -174,7 +174,7 @@ BenchFileRun RunBenchToFile(const BenchOptions& b, const std::string& path, bool
   BenchFileRun res;
   res.reused = static_cast<int>(old.size());
   try {
-    RunBench(b, todo, [&](const io::Record& r) {
+    res.results = RunBench(b, todo, [&](const io::Record& r) {
       const std::string line = io::JsonlLine(r);
       if (std::fwrite(line.data(), 1, line.size(), out) != line.size() || std::fflush(out) != 0) {
         throw io::ConfigError(path + ": write failed");
@@ -187,12 +187,12 @@ BenchFileRun RunBenchToFile(const BenchOptions& b, const std::string& path, bool
     throw;
   }
   if (std::fclose(out) != 0) throw io::ConfigError(path + ": write failed");
-  // The summary is that of the file as it now stands.
-  const io::JsonlFile f = io::ReadJsonl(path);
-  for (const io::Record& r : f.records) res.records.push_back(r);
-  std::sort(res.records.begin(), res.records.end(), [](const io::Record& x, const io::Record& y) {
-    return x.result.index < y.result.index;
-  });
+  // The file as it now stands: what was kept and what was written (each record is
+  // already as it reads back, RunBenchMatch), without holding the file's JSON.
+  for (SourcedRecord& s : old) res.results.push_back(std::move(s.record.result));
+  std::sort(
+      res.results.begin(), res.results.end(),
+      [](const match::MatchResult& x, const match::MatchResult& y) { return x.index < y.index; });
   return res;
 }
 

@@ -79,9 +79,11 @@ std::vector<std::int64_t> CheckRecords(const std::vector<SourcedRecord>& records
 
 /// What RunBenchToFile did.
 struct BenchFileRun {
-  std::vector<io::Record> records;  ///< every record of the shard in the file, index order
-  int reused = 0;                   ///< records that were already in the file (--resume)
-  int played = 0;                   ///< matches played now
+  /// The result of every record of the shard in the file, index order (the kept ones
+  /// as read, the played ones as written: the file is not read back).
+  std::vector<match::MatchResult> results;
+  int reused = 0;  ///< records that were already in the file (--resume)
+  int played = 0;  ///< matches played now
 };
 
 /// Runs the shard, appending each record to `path` (flushed) as its match ends, so an

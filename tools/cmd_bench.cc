@@ -328,12 +328,12 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
         }
       };
       if (!a->out.empty()) {
-        const bench::BenchFileRun fr = bench::RunBenchToFile(b, a->out, a->resume, sink);
+        bench::BenchFileRun fr = bench::RunBenchToFile(b, a->out, a->resume, sink);
         if (a->resume) {
           std::fprintf(stderr, "bench: %s: %d records kept, %d matches played\n", a->out.c_str(),
                        fr.reused, fr.played);
         }
-        for (const io::Record& r : fr.records) results.push_back(r.result);
+        results = std::move(fr.results);
       } else {
         results = bench::RunBench(b, sink);
       }

@@ -12,7 +12,8 @@ secs="${2:-20}"
 shift 2 || true
 targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then
-  targets=(scenario camera colors points calibration fll detect jsonl)
+  # Every target with a seed corpus (tests/fuzz/CMakeLists.txt builds one per corpus).
+  for d in "$root"/tests/fuzz/corpus/*/; do targets+=("$(basename "$d")"); done
 fi
 mkdir -p "$build/artifacts"
 export LSAN_OPTIONS="suppressions=$root/tools/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"

@@ -28,12 +28,6 @@ std::string Temp(const std::string& name) {
   return (std::filesystem::temp_directory_path() / name).string();
 }
 
-std::vector<match::MatchResult> Results(const std::vector<io::Record>& records) {
-  std::vector<match::MatchResult> out;
-  for (const auto& r : records) out.push_back(r.result);
-  return out;
-}
-
 TEST(BenchTest, ShardsKeepSwappedPairsTogetherAndCoverEveryMatchOnce) {
   for (int count : {1, 2, 3, 4}) {
     std::set<std::int64_t> all;
@@ -162,12 +156,29 @@ TEST(BenchTest, ResumeAfterAKilledWriterGivesTheUninterruptedSummary) {
   const BenchFileRun resumed = RunBenchToFile(b, cut, /*resume=*/true);
   EXPECT_EQ(resumed.reused, 2);
   EXPECT_EQ(resumed.played, 4);
-  EXPECT_EQ(ToJson(Summarize(Results(resumed.records))).dump(),
-            ToJson(Summarize(Results(whole.records))).dump());
-  for (std::size_t i = 0; i < whole.records.size(); ++i) {
-    EXPECT_EQ(io::ToJson(resumed.records[i], false).dump(),
-              io::ToJson(whole.records[i], false).dump());
+  EXPECT_EQ(ToJson(Summarize(resumed.results)).dump(), ToJson(Summarize(whole.results)).dump());
+  // The returned results are the files' records, match by match.
+  io::JsonlFile whole_file = io::ReadJsonl(full);
+  const io::JsonlFile resumed_file = io::ReadJsonl(cut);
+  std::sort(
+      whole_file.records.begin(), whole_file.records.end(),
+      [](const io::Record& x, const io::Record& y) { return x.result.index < y.result.index; });
+  ASSERT_EQ(whole.results.size(), 6u);
+  ASSERT_EQ(resumed.results.size(), 6u);
+  ASSERT_EQ(whole_file.records.size(), 6u);
+  for (std::size_t i = 0; i < whole.results.size(); ++i) {
+    const io::Record& w = whole_file.records[i];
+    EXPECT_EQ(io::ToJson(io::Record{w.run, whole.results[i]}, false).dump(),
+              io::ToJson(w, false).dump())
+        << i;
+    EXPECT_EQ(io::ToJson(io::Record{w.run, resumed.results[i]}, false).dump(),
+              io::ToJson(w, false).dump())
+        << i;
   }
+  // Resumed file: its records in file order are kept 0, 1 then the played ones.
+  std::set<std::int64_t> in_file;
+  for (const io::Record& r : resumed_file.records) in_file.insert(r.result.index);
+  EXPECT_EQ(in_file.size(), 6u);
   // A second resume has nothing left to play.
   EXPECT_EQ(RunBenchToFile(b, cut, true).played, 0);
   std::filesystem::remove(full);
