@@ -1,15 +1,21 @@
 #include "sim/camera/renderer.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
 #include <opencv2/imgproc.hpp>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "common/angle.h"
 #include "common/hash.h"
@@ -23,6 +29,7 @@ using internal::CameraGeometry;
 
 constexpr std::uint64_t kImperfectionStream = 0xCA3E'7A00ull;  // Derive() stream of the camera
 constexpr double kSmearPxPerSample = 1.0;  // motion blur: one time sample per pixel moved
+constexpr int kGroup = 4;  // corners on a row whose ray segments one box bounds (fast cast)
 
 /// A body at one time sample, in a form ready for ray tests.
 struct BodySample {
@@ -96,12 +103,50 @@ struct Renderer::Impl {
     cv::Vec3f color;
   };
   std::array<std::vector<Painted>, kNumRobots> tops;  ///< per robot: team shape, then ID shapes
+  /// tops[] with the constants of PatternShape::Contains computed once (same values).
+  struct FastShape {
+    bool circle = false, rotated = false;
+    double ox = 0, oy = 0;          ///< offset
+    double hl = 0, hw = 0, r2 = 0;  ///< half length / width, circle radius squared
+    double c = 1, s = 0;            ///< rotation
+    cv::Vec4f color;                ///< colour, and 1 (the hit count)
+  };
+  std::array<std::vector<FastShape>, kNumRobots> fast_tops;
+  cv::Vec4f top_color4, side_color4[2];  ///< as added per hit: colour, and 1
   double half = 0, height = 0, radius = 0;
+  double zhi = 0;               ///< highest body point (robot top or ball top)
+  bool reference_cast = false;  ///< test hook: cast with DrawRoiReference
+  /// Row buffers of the fast cast, kept between frames (no per-frame allocation).
+  struct Scratch {
+    std::vector<cv::Vec4f> acc;
+    std::vector<BodySample> at;
+    std::vector<double> inv_dz, t_top, top_x, top_y, best;
+    std::vector<char> ok;
+    std::vector<cv::Vec4f> col;         ///< colour of the nearest hit, and 1
+    std::vector<int> hit_lo, hit_hi;    ///< per corner row: first and last corner hit
+    std::vector<int> span_lo, span_hi;  ///< per (sample, body) on the row: corners to test
+  };
+  mutable Scratch scratch;
+  /// Per corner row and group of kGroup corners (columns aligned to kGroup): the
+  /// box xmin, xmax, ymin, ymax holding the rays' segments from z = 0 to zhi,
+  /// rounded outwards to float. Built once; it finds the spans before any ray
+  /// of the row is set up.
+  std::vector<float> group_box;
+  int groups_per_row = 0;
+  void BuildGroupBoxes();
 
   bool ProjectSafe(const Vec3& w, cv::Point2d* px) const;
   void BodyRoi(Body* b) const;
   BodySample SampleAt(const Body& b, double tau) const;
   void DrawRoi(const cv::Rect& roi, const std::vector<const Body*>& bodies, cv::Mat* out) const;
+  void DrawRoiReference(const cv::Rect& roi, const std::vector<const Body*>& bodies,
+                        cv::Mat* out) const;
+  void CompositeReference(const cv::Rect& roi, const cv::Vec4f* acc, int mt, cv::Mat* out) const;
+  void Composite(const cv::Rect& roi, const cv::Vec4f* acc, const int* hit_lo, const int* hit_hi,
+                 int mt, cv::Mat* out) const;
+  void CastBox(const BodySample& s, int kind, const float* rays, int i0, int i1) const;
+  void CastSphere(const BodySample& s, const double o[3], const float* rays, int i0, int i1) const;
+  int SampleTimes(const std::vector<const Body*>& bodies, std::vector<BodySample>* at) const;
   void Shade(const BodySample& s, int kind, const double o[3], const double d[3],
              const RayPlanes& rp, double* best_t, cv::Vec3f* color) const;
   Frame Draw(const WorldState& state, const std::vector<cv::Rect>* windows) const;
@@ -346,21 +391,32 @@ void Renderer::Impl::Shade(const BodySample& s, int kind, const double o[3], con
   *color = side_color * (axis == 0 ? 0.8f : 0.65f);
 }
 
-void Renderer::Impl::DrawRoi(const cv::Rect& roi, const std::vector<const Body*>& bodies,
-                             cv::Mat* out) const {
-  // Samples sit on the pixel corners (shared by four pixels, so about one ray
-  // per pixel per time sample); a pixel is the mean of its four corners, i.e.
-  // 2 x 2 anti-aliasing centred on the pixel. Time samples are stratified
-  // over the exposure, centred on the capture tick.
+int Renderer::Impl::SampleTimes(const std::vector<const Body*>& bodies,
+                                std::vector<BodySample>* at) const {
+  // Time samples are stratified over the exposure, centred on the capture
+  // tick; every body of the box is sampled at the same instants.
   int mt = 1;
   for (const Body* b : bodies) mt = std::max(mt, b->samples);
   const double e = cfg.imperfections.exposure_s;
   const size_t nb = bodies.size();
-  std::vector<BodySample> at(static_cast<size_t>(mt) * nb);
+  at->resize(static_cast<size_t>(mt) * nb);
   for (int k = 0; k < mt; ++k) {
     const double tau = mt > 1 ? e * ((k + 0.5) / mt - 0.5) : 0.0;
-    for (size_t i = 0; i < nb; ++i) at[k * nb + i] = SampleAt(*bodies[i], tau);
+    for (size_t i = 0; i < nb; ++i) (*at)[k * nb + i] = SampleAt(*bodies[i], tau);
   }
+  return mt;
+}
+
+void Renderer::Impl::DrawRoiReference(const cv::Rect& roi, const std::vector<const Body*>& bodies,
+                                      cv::Mat* out) const {
+  // The straightforward cast, kept as the reference DrawRoi must equal byte for
+  // byte (tests): every corner of the box against every body whose box holds it,
+  // at every time sample. Samples sit on the pixel corners (shared by four
+  // pixels, so about one ray per pixel per time sample); a pixel is the mean of
+  // its four corners, i.e. 2 x 2 anti-aliasing centred on the pixel.
+  std::vector<BodySample> at;
+  const int mt = SampleTimes(bodies, &at);
+  const size_t nb = bodies.size();
   const int gw = roi.width + 1, gh = roi.height + 1;
   std::vector<cv::Vec4f> acc(static_cast<size_t>(gw) * gh, cv::Vec4f(0, 0, 0, 0));  // b, g, r, hits
   std::vector<char> inside(nb);
@@ -399,13 +455,19 @@ void Renderer::Impl::DrawRoi(const cv::Rect& roi, const std::vector<const Body*>
       }
     }
   }
+  CompositeReference(roi, acc.data(), mt, out);
+}
+
+void Renderer::Impl::CompositeReference(const cv::Rect& roi, const cv::Vec4f* acc, int mt,
+                                        cv::Mat* out) const {
+  const int gw = roi.width + 1;
   const float inv = 1.0f / static_cast<float>(4 * mt);
   for (int y = 0; y < roi.height; ++y) {
     const int v = roi.y + y;
     const cv::Vec3b* bg = sc->background.ptr<cv::Vec3b>(v);
     cv::Vec3b* dst = out->ptr<cv::Vec3b>(v);
     const float* g = sc->gain.empty() ? nullptr : sc->gain.ptr<float>(v);
-    const cv::Vec4f* a0 = &acc[static_cast<size_t>(y) * gw];
+    const cv::Vec4f* a0 = acc + static_cast<size_t>(y) * gw;
     const cv::Vec4f* a1 = a0 + gw;
     for (int x = 0; x < roi.width; ++x) {
       const int u = roi.x + x;
@@ -419,6 +481,384 @@ void Renderer::Impl::DrawRoi(const cv::Rect& roi, const std::vector<const Body*>
       }
     }
   }
+}
+
+// CompositeReference on the pixels that can hold a hit only (a pixel with no
+// hit corner keeps the background either way), the four channels of a pixel in
+// one SSE register: the same single-precision operations per channel, so the
+// same bytes.
+void Renderer::Impl::Composite(const cv::Rect& roi, const cv::Vec4f* acc, const int* hit_lo,
+                               const int* hit_hi, int mt, cv::Mat* out) const {
+  const int gw = roi.width + 1;
+  const float inv = 1.0f / static_cast<float>(4 * mt);
+  for (int y = 0; y < roi.height; ++y) {
+    // Pixel x reads corners x and x + 1 of corner rows y and y + 1.
+    const int x0 = std::max(0, std::min(hit_lo[y], hit_lo[y + 1]) - 1);
+    const int x1 = std::min(roi.width - 1, std::max(hit_hi[y], hit_hi[y + 1]));
+    if (x0 > x1) continue;
+    const int v = roi.y + y;
+    const cv::Vec3b* bg = sc->background.ptr<cv::Vec3b>(v);
+    cv::Vec3b* dst = out->ptr<cv::Vec3b>(v);
+    const float* g = sc->gain.empty() ? nullptr : sc->gain.ptr<float>(v);
+    const cv::Vec4f* a0 = acc + static_cast<size_t>(y) * gw;
+    const cv::Vec4f* a1 = a0 + gw;
+    for (int x = x0; x <= x1; ++x) {
+      const int u = roi.x + x;
+#if defined(__SSE2__)
+      const __m128 s =
+          _mm_add_ps(_mm_add_ps(_mm_add_ps(_mm_loadu_ps(a0[x].val), _mm_loadu_ps(a0[x + 1].val)),
+                                _mm_loadu_ps(a1[x].val)),
+                     _mm_loadu_ps(a1[x + 1].val));
+      const float hits = _mm_cvtss_f32(_mm_shuffle_ps(s, s, _MM_SHUFFLE(3, 3, 3, 3)));
+      if (hits == 0.0f) continue;  // no body here: *out already holds the background
+      const float gu = g ? g[u] : 1.0f;
+      const float miss = 1.0f - hits * inv;
+      const __m128 b = _mm_setr_ps(bg[u][0], bg[u][1], bg[u][2], 0.0f);
+      const __m128 val =
+          _mm_add_ps(_mm_add_ps(_mm_mul_ps(_mm_mul_ps(_mm_set1_ps(gu), s), _mm_set1_ps(inv)),
+                                _mm_mul_ps(_mm_set1_ps(miss), b)),
+                     _mm_set1_ps(0.5f));
+      const __m128 cl = _mm_min_ps(_mm_max_ps(val, _mm_setzero_ps()), _mm_set1_ps(255.0f));
+      alignas(16) std::int32_t q[4];
+      _mm_store_si128(reinterpret_cast<__m128i*>(q), _mm_cvttps_epi32(cl));
+      for (int c = 0; c < 3; ++c) dst[u][c] = static_cast<std::uint8_t>(q[c]);
+#else
+      const cv::Vec4f s = a0[x] + a0[x + 1] + a1[x] + a1[x + 1];
+      if (s[3] == 0.0f) continue;
+      const float gu = g ? g[u] : 1.0f;
+      const float miss = 1.0f - s[3] * inv;
+      for (int c = 0; c < 3; ++c) {
+        const float val = gu * s[c] * inv + miss * static_cast<float>(bg[u][c]) + 0.5f;
+        dst[u][c] = static_cast<std::uint8_t>(std::clamp(val, 0.0f, 255.0f));
+      }
+#endif
+    }
+  }
+}
+
+namespace {
+
+/// Slack of the group test, m: far above the rounding of the hit tests (1e-15 m),
+/// far below a pixel (3 mm), so a skipped test is always a miss.
+constexpr double kCullEps = 1e-6;
+
+/// Can any ray segment inside the box g = [x0, x1] x [y0, y1] meet the square of
+/// half side `half` of sample s (or, for a sphere, the disc of radius `half`)?
+/// Separating axes: the world axes and the square's own two.
+inline bool GroupMeets(const float* g, const BodySample& s, double half) {
+  if (g[0] > g[1]) return false;  // no downward ray in the group
+  const double hx = 0.5 * (static_cast<double>(g[1]) - g[0]),
+               hy = 0.5 * (static_cast<double>(g[3]) - g[2]);
+  if (!(hx < 1e9 && hy < 1e9)) return true;  // near-horizontal rays: no bound
+  const double ax = 0.5 * (static_cast<double>(g[0]) + g[1]) - s.x,
+               ay = 0.5 * (static_cast<double>(g[2]) + g[3]) - s.y;
+  if (s.sphere) {
+    const double ex = std::max(0.0, std::abs(ax) - hx), ey = std::max(0.0, std::abs(ay) - hy);
+    return ex * ex + ey * ey <= (half + kCullEps) * (half + kCullEps);
+  }
+  const double ac = std::abs(s.c), as = std::abs(s.s);
+  const double ext = half * (ac + as) + kCullEps;
+  if (std::abs(ax) > hx + ext || std::abs(ay) > hy + ext) return false;
+  if (std::abs(s.c * ax + s.s * ay) > half + ac * hx + as * hy + kCullEps) return false;
+  return std::abs(-s.s * ax + s.c * ay) <= half + as * hx + ac * hy + kCullEps;
+}
+
+/// Float bounds that hold the double v: rounded down (lo) or up.
+float FloorF(double v) {
+  float f = static_cast<float>(v);
+  if (static_cast<double>(f) > v) f = std::nextafter(f, -std::numeric_limits<float>::infinity());
+  return f;
+}
+float CeilF(double v) {
+  float f = static_cast<float>(v);
+  if (static_cast<double>(f) < v) f = std::nextafter(f, std::numeric_limits<float>::infinity());
+  return f;
+}
+
+}  // namespace
+
+void Renderer::Impl::BuildGroupBoxes() {
+  const int w1 = sc->geom.width + 1, h1 = sc->geom.height + 1;
+  groups_per_row = (w1 + kGroup - 1) / kGroup;
+  group_box.assign(static_cast<size_t>(h1) * groups_per_row * 4, 0.0f);
+  const double o[3] = {sc->geom.c.x, sc->geom.c.y, sc->geom.c.z};
+  for (int j = 0; j < h1; ++j) {
+    for (int g = 0; g < groups_per_row; ++g) {
+      double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+      for (int i = g * kGroup; i < std::min(w1, (g + 1) * kGroup); ++i) {
+        const float* r = &sc->rays[(static_cast<size_t>(j) * w1 + i) * 3];
+        const double d0 = r[0], d1 = r[1], d2 = r[2];
+        if (!(d2 < 0.0)) continue;  // never tested
+        // The crossings exactly as the cast computes them (the same doubles).
+        const double inv_dz = 1.0 / d2;
+        const double t_top = (height - o[2]) * inv_dz, t_floor = -o[2] * inv_dz;
+        double ux = o[0] + t_top * d0, uy = o[1] + t_top * d1;
+        if (zhi > height) {  // the ball is taller than the robots
+          const double t = (zhi - o[2]) / d2;
+          ux = o[0] + t * d0;
+          uy = o[1] + t * d1;
+        }
+        const double fx = o[0] + t_floor * d0, fy = o[1] + t_floor * d1;
+        x0 = std::min({x0, ux, fx});
+        x1 = std::max({x1, ux, fx});
+        y0 = std::min({y0, uy, fy});
+        y1 = std::max({y1, uy, fy});
+      }
+      float* b = &group_box[(static_cast<size_t>(j) * groups_per_row + g) * 4];
+      if (x0 > x1) {  // no downward ray: never meets
+        b[0] = b[2] = 1.0f;
+        b[1] = b[3] = -1.0f;
+        continue;
+      }
+      b[0] = FloorF(x0);
+      b[1] = CeilF(x1);
+      b[2] = FloorF(y0);
+      b[3] = CeilF(y1);
+    }
+  }
+}
+
+// Box sample s against corners [i0, i1] of the row (ray table row `rays`):
+// Shade's box test, the same expressions in the same order (so the same bits);
+// the floor crossing only where the top misses.
+void Renderer::Impl::CastBox(const BodySample& s, int kind, const float* rays, int i0,
+                             int i1) const {
+  Scratch& w = scratch;
+  const std::vector<FastShape>& shapes = fast_tops[static_cast<size_t>(kind)];
+  const char* ok = w.ok.data();
+  const double *inv_dz = w.inv_dz.data(), *t_top = w.t_top.data(), *top_x = w.top_x.data(),
+               *top_y = w.top_y.data();
+  double* best = w.best.data();
+  cv::Vec4f* col = w.col.data();
+  const double o[3] = {sc->geom.c.x, sc->geom.c.y, sc->geom.c.z};
+  for (int i = i0; i <= i1; ++i) {
+    if (!ok[i] || t_top[i] >= best[i]) continue;
+    const double ax = top_x[i] - s.x, ay = top_y[i] - s.y;
+    const double lx = s.c * ax + s.s * ay, ly = -s.s * ax + s.c * ay;
+    if (std::abs(lx) <= half && std::abs(ly) <= half) {
+      best[i] = t_top[i];
+      col[i] = top_color4;
+      for (const FastShape& p : shapes) {
+        const double dx = lx - p.ox, dy = ly - p.oy;
+        const bool in = p.circle    ? dx * dx + dy * dy <= p.r2
+                        : p.rotated ? std::abs(p.c * dx + p.s * dy) <= p.hl &&
+                                          std::abs(-p.s * dx + p.c * dy) <= p.hw
+                                    : std::abs(dx) <= p.hl && std::abs(dy) <= p.hw;
+        if (in) {
+          col[i] = p.color;
+          break;
+        }
+      }
+      continue;
+    }
+    const double t_floor = -o[2] * inv_dz[i];
+    const double floor_x = o[0] + t_floor * rays[3 * i], floor_y = o[1] + t_floor * rays[3 * i + 1];
+    const double bx = floor_x - s.x, by = floor_y - s.y;
+    const double fx = s.c * bx + s.s * by, fy = -s.s * bx + s.c * by;
+    if ((lx < -half && fx < -half) || (lx > half && fx > half) || (ly < -half && fy < -half) ||
+        (ly > half && fy > half)) {
+      continue;
+    }
+    double q_in = 0.0, q_out = 1.0;
+    int axis = -1;
+    bool miss = false;
+    const double p0[2] = {lx, ly}, dp[2] = {fx - lx, fy - ly};
+    for (int a = 0; a < 2; ++a) {
+      if (dp[a] == 0.0) {
+        if (std::abs(p0[a]) > half) miss = true;
+        continue;
+      }
+      double q0 = (-half - p0[a]) / dp[a], q1 = (half - p0[a]) / dp[a];
+      if (q0 > q1) std::swap(q0, q1);
+      if (q0 > q_in) {
+        q_in = q0;
+        axis = a;
+      }
+      q_out = std::min(q_out, q1);
+    }
+    if (miss || axis < 0 || q_in > q_out) continue;
+    const double t = t_top[i] + q_in * (t_floor - t_top[i]);
+    if (t >= best[i]) continue;
+    best[i] = t;
+    col[i] = side_color4[axis];
+  }
+}
+
+// Sphere sample s against corners [i0, i1]: Shade's sphere test with its
+// per-sample terms (o - centre, |o - centre|^2 - r^2) computed once.
+void Renderer::Impl::CastSphere(const BodySample& s, const double o[3], const float* rays, int i0,
+                                int i1) const {
+  Scratch& w = scratch;
+  const char* ok = w.ok.data();
+  double* best = w.best.data();
+  cv::Vec4f* col = w.col.data();
+  const double ocx = o[0] - s.x, ocy = o[1] - s.y, ocz = o[2] - s.z;
+  const double c = ocx * ocx + ocy * ocy + ocz * ocz - radius * radius;
+  for (int i = i0; i <= i1; ++i) {
+    if (!ok[i]) continue;
+    const double d0 = rays[3 * i], d1 = rays[3 * i + 1], d2 = rays[3 * i + 2];
+    const double dd = d0 * d0 + d1 * d1 + d2 * d2;
+    const double b = ocx * d0 + ocy * d1 + ocz * d2;
+    const double disc = b * b - dd * c;
+    if (disc < 0) continue;
+    const double t = (-b - std::sqrt(disc)) / dd;
+    if (t <= 0 || t >= best[i]) continue;
+    best[i] = t;
+    const double nx = (ocx + t * d0) / radius, ny = (ocy + t * d1) / radius,
+                 nz = (ocz + t * d2) / radius;
+    constexpr double kLx = 0.2, kLy = 0.3, kLz = 0.932737905;  // as in Shade
+    const double lambert = std::max(0.0, nx * kLx + ny * kLy + nz * kLz);
+    const cv::Vec3f c3 = ball_color * static_cast<float>(0.35 + 0.65 * lambert);
+    col[i] = cv::Vec4f(c3[0], c3[1], c3[2], 1.0f);
+  }
+}
+
+void Renderer::Impl::DrawRoi(const cv::Rect& roi, const std::vector<const Body*>& bodies,
+                             cv::Mat* out) const {
+  // DrawRoiReference, bit for bit, row by row: per time sample each body is
+  // tested only on the span of the row where a group of corners' ray segments
+  // can meet it (a conservative world-space test on the precomputed group
+  // boxes, so only misses are skipped), bodies in the same order, hits added in
+  // the same order. Only corners of some span are set up.
+  Scratch& w = scratch;
+  const int mt = SampleTimes(bodies, &w.at);
+  const size_t nb = bodies.size();
+  const int gw = roi.width + 1, gh = roi.height + 1;
+  w.acc.assign(static_cast<size_t>(gw) * gh, cv::Vec4f(0, 0, 0, 0));  // b, g, r, hits
+  const auto n = static_cast<size_t>(gw);
+  for (auto* v : {&w.inv_dz, &w.t_top, &w.top_x, &w.top_y, &w.best}) v->resize(n);
+  w.ok.resize(n);
+  w.col.resize(n);
+  w.hit_lo.resize(static_cast<size_t>(gh));
+  w.hit_hi.resize(static_cast<size_t>(gh));
+  // Plain pointers: stores through char would otherwise make the compiler
+  // reload every vector's data pointer.
+  char* ok = w.ok.data();
+  double *inv_dz = w.inv_dz.data(), *t_top = w.t_top.data(), *top_x = w.top_x.data(),
+         *top_y = w.top_y.data();
+  double* best = w.best.data();
+  const cv::Vec4f* col = w.col.data();
+  const int w1 = sc->geom.width + 1;
+  // What the box reads of the ray table (3.7 MB), the group boxes and, for the
+  // composite, the background and gain rows lie scattered over megabytes that
+  // the rest of a tick evicts: ask for all of it at once rather than miss the
+  // cache row after row.
+  const auto prefetch = [](const void* p, size_t bytes) {
+    const char* c = static_cast<const char*>(p);
+    for (size_t b = 0; b < bytes; b += 64) __builtin_prefetch(c + b);
+    __builtin_prefetch(c + bytes - 1);
+  };
+  for (int j = 0; j < gh; ++j) {
+    const int v = roi.y + j;
+    prefetch(&sc->rays[(static_cast<size_t>(v) * w1 + roi.x) * 3], n * 12);
+    prefetch(&group_box[(static_cast<size_t>(v) * groups_per_row + roi.x / kGroup) * 4],
+             (n / kGroup + 2) * 16);
+    if (j == roi.height) break;  // corner row below the last pixel row
+    prefetch(sc->background.ptr<cv::Vec3b>(v) + roi.x, n * 3);
+    if (!sc->gain.empty()) prefetch(sc->gain.ptr<float>(v) + roi.x, n * 4);
+  }
+  const double o[3] = {sc->geom.c.x, sc->geom.c.y, sc->geom.c.z};
+  std::array<int, kNumRobots + 1> lo{}, hi{};
+  // Span of body b at sample k on the current row: [s0, s1] (empty: s0 > s1).
+  w.span_lo.resize(static_cast<size_t>(mt) * nb);
+  w.span_hi.resize(static_cast<size_t>(mt) * nb);
+  int* s0 = w.span_lo.data();
+  int* s1 = w.span_hi.data();
+  for (int j = 0; j < gh; ++j) {
+    const int cv_ = roi.y + j;
+    int& hlo = w.hit_lo[static_cast<size_t>(j)];
+    int& hhi = w.hit_hi[static_cast<size_t>(j)];
+    hlo = gw;
+    hhi = -1;
+    // A corner belongs to a body's box if any pixel touching it does.
+    bool any = false;
+    for (size_t b = 0; b < nb; ++b) {
+      const cv::Rect& r = bodies[b]->roi;
+      const bool row_in = cv_ >= r.y && cv_ <= r.y + r.height;
+      lo[b] = row_in ? std::max(0, r.x - roi.x) : 1;
+      hi[b] = row_in ? std::min(gw - 1, r.x + r.width - roi.x) : 0;
+      any = any || lo[b] <= hi[b];
+    }
+    if (!any) continue;
+    const float* gbox = &group_box[static_cast<size_t>(cv_) * groups_per_row * 4];
+    int rlo = gw, rhi = -1;
+    for (int k = 0; k < mt; ++k) {
+      for (size_t b = 0; b < nb; ++b) {
+        int& a0 = s0[k * nb + b];
+        int& a1 = s1[k * nb + b];
+        a0 = 1;
+        a1 = 0;
+        if (lo[b] > hi[b]) continue;
+        const BodySample& bs = w.at[k * nb + b];
+        const double ext = bs.sphere ? radius : half;
+        int ga = (roi.x + lo[b]) / kGroup, gb = (roi.x + hi[b]) / kGroup;
+        while (ga <= gb && !GroupMeets(gbox + ga * 4, bs, ext)) ++ga;
+        if (ga > gb) continue;
+        while (gb > ga && !GroupMeets(gbox + gb * 4, bs, ext)) --gb;
+        a0 = std::max(lo[b], ga * kGroup - roi.x);
+        a1 = std::min(hi[b], gb * kGroup + kGroup - 1 - roi.x);
+        rlo = std::min(rlo, a0);
+        rhi = std::max(rhi, a1);
+      }
+    }
+    if (rlo > rhi) continue;
+    const float* rf = &sc->rays[(static_cast<size_t>(cv_) * w1 + roi.x) * 3];
+    for (int i = rlo; i <= rhi; ++i) ok[i] = static_cast<char>(rf[3 * i + 2] < 0.0f);
+    // The top-plane crossings of the corners any span holds (upward rays give
+    // values never read).
+    int c = rlo;
+#if defined(__SSE2__)
+    // Two corners at a time: the same double operations, one division for both.
+    const __m128d v_top = _mm_set1_pd(height - o[2]);
+    const __m128d v_ox = _mm_set1_pd(o[0]), v_oy = _mm_set1_pd(o[1]), v_one = _mm_set1_pd(1.0);
+    for (; c < rhi; c += 2) {
+      const float* r = rf + 3 * c;
+      const __m128d inv = _mm_div_pd(v_one, _mm_setr_pd(r[2], r[5]));
+      const __m128d tt = _mm_mul_pd(v_top, inv);
+      _mm_storeu_pd(inv_dz + c, inv);
+      _mm_storeu_pd(t_top + c, tt);
+      _mm_storeu_pd(top_x + c, _mm_add_pd(v_ox, _mm_mul_pd(tt, _mm_setr_pd(r[0], r[3]))));
+      _mm_storeu_pd(top_y + c, _mm_add_pd(v_oy, _mm_mul_pd(tt, _mm_setr_pd(r[1], r[4]))));
+    }
+#endif
+    for (int i = c; i <= rhi; ++i) {
+      const double d0 = rf[3 * i], d1 = rf[3 * i + 1], d2 = rf[3 * i + 2];
+      inv_dz[i] = 1.0 / d2;
+      t_top[i] = (height - o[2]) * inv_dz[i];
+      top_x[i] = o[0] + t_top[i] * d0;
+      top_y[i] = o[1] + t_top[i] * d1;
+    }
+    cv::Vec4f* a = &w.acc[static_cast<size_t>(j) * gw];
+    for (int k = 0; k < mt; ++k) {
+      const int* k0 = s0 + k * nb;
+      const int* k1 = s1 + k * nb;
+      int ulo = gw, uhi = -1;
+      for (size_t b = 0; b < nb; ++b) {
+        if (k0[b] > k1[b]) continue;
+        ulo = std::min(ulo, k0[b]);
+        uhi = std::max(uhi, k1[b]);
+      }
+      if (ulo > uhi) continue;
+      std::fill(best + ulo, best + uhi + 1, 1e30);
+      for (size_t b = 0; b < nb; ++b) {
+        if (k0[b] > k1[b]) continue;
+        const BodySample& bs = w.at[k * nb + b];
+        if (bs.sphere) {
+          CastSphere(bs, o, rf, k0[b], k1[b]);
+        } else {
+          CastBox(bs, bodies[b]->index, rf, k0[b], k1[b]);
+        }
+      }
+      for (int i = ulo; i <= uhi; ++i) {
+        if (best[i] < 1e30) {
+          a[i] += col[i];  // colour and a hit count of 1
+          hlo = std::min(hlo, i);
+          hhi = std::max(hhi, i);
+        }
+      }
+    }
+  }
+  Composite(roi, w.acc.data(), w.hit_lo.data(), w.hit_hi.data(), mt, out);
 }
 
 std::uint64_t StaticSceneKey(const CameraConfig& c) {
@@ -488,8 +928,33 @@ Renderer::Renderer(const CameraConfig& config, std::uint64_t seed,
     for (const PatternShape& sh : pat.ids[static_cast<size_t>(rid.id)]) {
       m.tops[static_cast<size_t>(i)].push_back({sh, vec(*p.Find(sh.color))});
     }
+    for (const Impl::Painted& pt : m.tops[static_cast<size_t>(i)]) {
+      // The terms PatternShape::Contains computes per call, computed the same way.
+      const PatternShape& sh = pt.shape;
+      Impl::FastShape f;
+      f.circle = sh.kind == ShapeKind::kCircle;
+      f.rotated = !f.circle && sh.rotation_deg != 0;
+      f.ox = sh.offset.x;
+      f.oy = sh.offset.y;
+      f.hl = 0.5 * sh.length_m;
+      f.hw = 0.5 * sh.width_m;
+      f.r2 = f.hl * f.hl;
+      const double a = DegToRad(sh.rotation_deg);
+      f.c = std::cos(a);
+      f.s = std::sin(a);
+      f.color = cv::Vec4f(pt.color[0], pt.color[1], pt.color[2], 1.0f);
+      m.fast_tops[static_cast<size_t>(i)].push_back(f);
+    }
   }
+  m.zhi = std::max(m.height, 2.0 * m.radius);
+  const auto with_hit = [](const cv::Vec3f& c) { return cv::Vec4f(c[0], c[1], c[2], 1.0f); };
+  m.top_color4 = with_hit(m.top_color);
+  m.side_color4[0] = with_hit(m.side_color * 0.8f);  // faces across x, as Shade shades them
+  m.side_color4[1] = with_hit(m.side_color * 0.65f);
+  m.BuildGroupBoxes();
 }
+
+void Renderer::UseReferenceCast(bool on) { impl_->reference_cast = on; }
 
 Renderer::~Renderer() = default;
 Renderer::Renderer(Renderer&&) noexcept = default;
@@ -611,7 +1076,11 @@ Frame Renderer::Impl::Draw(const WorldState& state, const std::vector<cv::Rect>*
     for (const Body& o : bodies) {
       if (!o.roi.empty() && (o.roi & b.roi).area() > 0) near.push_back(&o);
     }
-    m.DrawRoi(b.roi, near, &frame.bgr);
+    if (m.reference_cast) {
+      m.DrawRoiReference(b.roi, near, &frame.bgr);
+    } else {
+      m.DrawRoi(b.roi, near, &frame.bgr);
+    }
   }
 
   // Global flicker and pixel noise in one pass (fixed point, saturating). Byte

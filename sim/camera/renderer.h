@@ -74,6 +74,10 @@ class Renderer {
   std::uint64_t seed() const;
   /// The cached static scene (distorted, vignetted, no noise or flicker).
   const cv::Mat& background() const;
+  /// Test hook: cast the bodies with the straightforward per-corner reference
+  /// (every corner of a body's box, every body, every time sample), which the
+  /// fast cast must equal byte for byte. Slower; no other use.
+  void UseReferenceCast(bool on);
 
  private:
   struct Impl;

@@ -1,4 +1,4 @@
 sb_add_test(camera_test
-  SOURCES renderer_test.cc projection_test.cc imperfections_test.cc config_test.cc
+  SOURCES renderer_test.cc projection_test.cc imperfections_test.cc config_test.cc cast_test.cc
   LIBS sb::camera OpenCV::imgproc
   LABELS camera)
