@@ -3,7 +3,8 @@
 // kept in the renderer as the reference (Renderer::UseReferenceCast), byte for
 // byte: fast motion (16 time samples), bodies at and beyond the image edge,
 // overlapping robots, a ball under a robot, tilted and distorted cameras,
-// circle and rotated-rectangle patches, a ball taller than the robots.
+// circle and rotated-rectangle patches, a ball taller than the robots (seen
+// obliquely, where its top is hit by rays that pass the robot-top plane far away).
 
 #include <gtest/gtest.h>
 
@@ -62,6 +63,9 @@ std::vector<Camera> Cameras() {
   }
   shapes.imperfections.exposure_s = 0.02;
   out.push_back({"shapes, low robots", shapes});
+  CameraConfig flat = side;  // oblique rays over the ball's top, far above the robots'
+  for (RobotPattern& p : flat.patterns) p.robot_height_m = 0.006;
+  out.push_back({"flat robots, steep view", flat});
   return out;
 }
 
