@@ -177,6 +177,44 @@ json RunJson(const match::MatchOptions& o, std::uint64_t base_seed, std::int64_t
     run["faults"] = {{"drop_burst_per_s", o.faults.drop_burst_per_s},
                      {"drop_burst_frames", o.faults.drop_burst_frames},
                      {"battery_out_s", battery}};
+    // The later faults only when set, so records of the first two kinds stay as they were.
+    const match::Faults& f = o.faults;
+    json& jf = run["faults"];
+    json removed = json::object();
+    for (int i = 0; i < kNumRobots; ++i) {
+      if (f.remove_s[i]) removed[RobotName(RobotAt(i))] = *f.remove_s[i];
+    }
+    if (!removed.empty()) jf["remove_s"] = removed;
+    if (!f.occlusions.empty()) {
+      json list = json::array();
+      for (const match::Occlusion& oc : f.occlusions) {
+        json e = {{"at_s", oc.at_s}, {"frames", oc.frames}};
+        e["rect_m"] = oc.rect_m ? json(*oc.rect_m) : json(nullptr);
+        list.push_back(e);
+      }
+      jf["occlusions"] = list;
+    }
+    if (f.slip_burst_per_s > 0.0) {
+      jf["slip"] = {{"per_s", f.slip_burst_per_s},
+                    {"frames", f.slip_burst_frames},
+                    {"fraction", f.slip_fraction}};
+    }
+    if (f.latency_spike_per_s > 0.0) {
+      jf["latency_spike"] = {{"per_s", f.latency_spike_per_s},
+                             {"frames", f.latency_spike_frames},
+                             {"ms", f.latency_spike_ms}};
+    }
+    if (f.light_step) jf["light_step"] = {{"at_s", f.light_step->at_s}, {"gain", f.light_step->gain}};
+    if (f.camera_bump) {
+      jf["camera_bump"] = {{"at_s", f.camera_bump->at_s},
+                           {"du_px", f.camera_bump->du_px},
+                           {"dv_px", f.camera_bump->dv_px},
+                           {"rot_deg", f.camera_bump->rot_deg}};
+    }
+    if (f.color_drift) {
+      jf["color_drift"] = {{"hue_deg_per_min", f.color_drift->hue_deg_per_min},
+                           {"gain_per_min", f.color_drift->gain_per_min}};
+    }
   }
   return run;
 }
@@ -214,6 +252,8 @@ json ToJson(const Record& rec, bool timing) {
                     {"ball_p95_mm", R(r.predictor_mm.p95)},
                     {"ball_max_mm", R(r.predictor_mm.max)},
                     {"n", r.predictor_mm.n}};
+  // Only in runs with faults, so the records of runs without them stay byte for byte.
+  if (rec.run.contains("faults")) j["predictor"]["coasting_frames"] = r.coasting_frames;
   json goals = json::array();
   for (const auto& g : r.goals) {
     goals.push_back({{"time_s", R(g.time_s)},
@@ -281,6 +321,9 @@ Record RecordFromJson(const json& j) {
     r.vision.window_hit_rate = v.at("window_hit_rate").get<double>();
     r.vision.frames_dropped = Integer<int>(v.at("frames_dropped"));
     r.predictor_mm = StatsFrom(j.at("predictor"), "n", "ball", "mm");
+    if (j.at("predictor").contains("coasting_frames")) {
+      r.coasting_frames = Integer<int>(j.at("predictor").at("coasting_frames"));
+    }
     for (const auto& g : j.at("goals")) {
       match::GoalEvent e;
       e.time_s = g.at("time_s").get<double>();

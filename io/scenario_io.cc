@@ -151,6 +151,86 @@ void CheckPlacement(StrictMap& m, const match::InitialState& init, const YAML::N
   }
 }
 
+// A burst fault: its rate needs a length.
+void ReadBurst(StrictMap& f, const std::string& rate_key, double* rate,
+               const std::string& frames_key, int* frames) {
+  GetChecked(f, rate_key, rate, 0.0, 100.0);
+  GetChecked(f, frames_key, frames, 0, 100000);
+  if (*rate > 0.0 && *frames < 1) f.Fail(f.Raw(rate_key), rate_key, "needs " + frames_key + " >= 1");
+}
+
+// The faults beyond drop bursts and battery out (match/options.h, struct Faults).
+void ReadMoreFaults(StrictMap& f, match::Faults* x) {
+  {
+    StrictMap r = f.Child("remove_s");  // {robot name: time}
+    for (int i = 0; i < kNumRobots; ++i) {
+      GetOptional(r, RobotName(RobotAt(i)), &x->remove_s[i], 0.0, 86400.0);
+    }
+    r.Finish();
+  }
+  if (f.Has("occlusions")) {
+    const YAML::Node list = f.Raw("occlusions");
+    if (!list.IsSequence() || list.size() > 1000) {
+      f.Fail(list, "occlusions", "expected a list of at most 1000 {at_s, frames, rect_m}");
+    }
+    for (const auto& node : list) {
+      StrictMap c(node, f.file(), "faults.occlusions");
+      match::Occlusion oc;
+      if (!c.Has("at_s")) c.Fail(node, "at_s", "is missing");
+      GetChecked(c, "at_s", &oc.at_s, 0.0, 86400.0);
+      GetChecked(c, "frames", &oc.frames, 1, 100000);
+      if (c.Has("rect_m")) {
+        const YAML::Node rn = c.Raw("rect_m");
+        const auto v = ReadNumbers(c, "rect_m", 4, 4);
+        if (!(v[2] > v[0] && v[3] > v[1])) c.Fail(rn, "rect_m", "needs [x0, y0, x1, y1] with x0 < x1, y0 < y1");
+        oc.rect_m = std::array<double, 4>{v[0], v[1], v[2], v[3]};
+      }
+      c.Finish();
+      x->occlusions.push_back(oc);
+    }
+  }
+  ReadBurst(f, "slip_burst_per_s", &x->slip_burst_per_s, "slip_burst_frames",
+            &x->slip_burst_frames);
+  GetChecked(f, "slip_fraction", &x->slip_fraction, 0.0, 1.0);
+  ReadBurst(f, "latency_spike_per_s", &x->latency_spike_per_s, "latency_spike_frames",
+            &x->latency_spike_frames);
+  GetChecked(f, "latency_spike_ms", &x->latency_spike_ms, 0, 2000);
+  if (f.Has("light_step")) {
+    StrictMap l = f.Child("light_step");
+    match::LightStep ls;
+    if (!l.Has("gain")) l.Fail(f.Raw("light_step"), "gain", "is missing");
+    GetChecked(l, "at_s", &ls.at_s, 0.0, 86400.0);
+    GetChecked(l, "gain", &ls.gain, 0.01, 4.0);
+    l.Finish();
+    x->light_step = ls;
+  }
+  if (f.Has("camera_bump")) {
+    StrictMap b = f.Child("camera_bump");
+    match::CameraBump cb;
+    GetChecked(b, "at_s", &cb.at_s, 0.0, 86400.0);
+    if (b.Has("shift_px")) {
+      const YAML::Node sn = b.Raw("shift_px");
+      const auto v = ReadNumbers(b, "shift_px", 2, 2);
+      if (!(std::fabs(v[0]) <= 200.0 && std::fabs(v[1]) <= 200.0)) {
+        b.Fail(sn, "shift_px", "must be within 200 px");
+      }
+      cb.du_px = v[0];
+      cb.dv_px = v[1];
+    }
+    GetChecked(b, "rot_deg", &cb.rot_deg, -45.0, 45.0);
+    b.Finish();
+    x->camera_bump = cb;
+  }
+  if (f.Has("color_drift")) {
+    StrictMap d = f.Child("color_drift");
+    match::ColorDrift cd;
+    GetChecked(d, "hue_deg_per_min", &cd.hue_deg_per_min, -360.0, 360.0);
+    GetChecked(d, "gain_per_min", &cd.gain_per_min, -10.0, 10.0);
+    d.Finish();
+    x->color_drift = cd;
+  }
+}
+
 Pose2 PoseFromDegrees(const std::vector<double>& v) {
   return {v[0], v[1], v.size() > 2 ? WrapAngle(DegToRad(v[2])) : 0.0};
 }
@@ -347,6 +427,7 @@ void ReadMatchOptions(StrictMap& m, MatchOptions* o) {
       GetOptional(b, RobotName(RobotAt(i)), &o->faults.battery_out_s[i], 0.0, 86400.0);
     }
     b.Finish();
+    ReadMoreFaults(f, &o->faults);
     f.Finish();
   }
   // Start placement: kickoff by default; listing robots or a ball places them

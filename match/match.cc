@@ -38,6 +38,15 @@ struct VisionStage {
         renderer(cfg.camera, Derive(seed, kCameraSeedStream), assets->scene),
         pipeline(cfg.vision, assets->calibration, assets->colors) {}
 
+  // A light step or a camera bump: the faulted camera's renderer with the same seed (so
+  // the same noise); the pipeline keeps the calibration of the camera it was given.
+  void SetCamera(const MatchConfig& cfg, const camera::CameraConfig& cam, std::uint64_t seed) {
+    MatchConfig c = cfg;
+    c.camera = cam;
+    const auto a = cfg.assets ? cfg.assets->Get(c) : BuildVisionAssets(c);
+    renderer = camera::Renderer(cam, Derive(seed, kCameraSeedStream), a->scene);
+  }
+
   std::shared_ptr<const VisionAssets> assets;
   camera::Renderer renderer;
   vision::VisionPipeline pipeline;
@@ -53,6 +62,7 @@ struct VisionStage {
     camera::Frame RenderWindows(const WorldState&, const std::vector<cv::Rect>&) { return {}; }
   };
   explicit VisionStage(const MatchConfig&, std::uint64_t) : pipeline(Refuse()) {}
+  void SetCamera(const MatchConfig&, const camera::CameraConfig&, std::uint64_t) {}
 
   NoRenderer renderer;
   vision::VisionPipeline pipeline;
@@ -61,7 +71,42 @@ struct VisionStage {
 
 std::int64_t SecondsToTicks(double s) { return static_cast<std::int64_t>(std::llround(s * 1e3)); }
 
+// Colour drift at time t: the hue turned about the grey axis and a gain, one 3 x 3 map of
+// RGB (Rodrigues' rotation about (1, 1, 1) / sqrt 3), applied to BGR.
+void ApplyColorDrift(cv::Mat& bgr, const ColorDrift& d, double t) {
+  const double a = DegToRad(d.hue_deg_per_min * t / 60.0);
+  const double g = std::max(0.0, 1.0 + d.gain_per_min * t / 60.0);
+  const double c = std::cos(a), s = std::sin(a), k = (1.0 - c) / 3.0, q = s / std::sqrt(3.0);
+  const double rgb[3][3] = {{c + k, k - q, k + q}, {k + q, c + k, k - q}, {k - q, k + q, c + k}};
+  // BGR index i is RGB index 2 - i.
+  cv::Matx33f m;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) m(i, j) = static_cast<float>(g * rgb[2 - i][2 - j]);
+  }
+  cv::transform(bgr, bgr, m);
+}
+
 }  // namespace
+
+camera::CameraConfig FaultedCamera(const MatchConfig& config, double t) {
+  camera::CameraConfig c = config.camera;
+  const Faults& f = config.options.faults;
+  if (f.light_step && t >= f.light_step->at_s) {
+    c.imperfections.light_gain = std::min(4.0, c.imperfections.light_gain * f.light_step->gain);
+  }
+  if (f.camera_bump && t >= f.camera_bump->at_s) {
+    const CameraBump& b = *f.camera_bump;
+    // A picture shift of n px at the field plane under the camera moves the camera by
+    // n * height / f_px the other way (u along world +x, v along world -y).
+    const double f_px =
+        0.5 * c.model.height_px / std::tan(DegToRad(0.5 * c.model.fov_y_deg));
+    const double m_per_px = c.model.position.z / f_px;
+    c.model.position.x -= b.du_px * m_per_px;
+    c.model.position.y += b.dv_px * m_per_px;
+    c.model.yaw_deg += b.rot_deg;
+  }
+  return c;
+}
 
 MatchConfig BuildMatchConfig(const MatchOptions& o) {
   Validate(o);
@@ -143,6 +188,8 @@ struct MatchRunner::Impl {
         sim(cfg.sim),
         noise_rng(Derive(seed, kTruthNoiseSeedStream)),
         fault_rng(Derive(seed, kFaultSeedStream)),
+        slip_rng(Derive(seed, kSlipSeedStream)),
+        latency_rng(Derive(seed, kLatencySeedStream)),
         queue(Commands{}),
         shots(cfg.sim.field, cfg.sim.ball) {
     Validate(o);
@@ -188,6 +235,7 @@ struct MatchRunner::Impl {
     res.away.attack_sign = AttackSign(w, TeamColor::kBlue);
     res.half_kickoffs.push_back(w.first_kickoff);
     want_frames = observer && observer->WantsFrames();
+    camera_now = cfg.camera;
   }
 
   // Motion controllers per team and kind, with the team's gains and rule base
@@ -248,7 +296,17 @@ struct MatchRunner::Impl {
   Commands external_cmds{};
   Rng noise_rng;
   Rng fault_rng;
+  Rng slip_rng;
+  Rng latency_rng;
   int burst_left = 0;  // frames still to drop in the current injected burst
+  std::array<int, kNumRobots> slip_left{};  // frames still to slip, per robot
+  std::array<bool, kNumRobots> slip_now{};  // slipping in this period's physics ticks
+  int spike_left = 0;                       // frames still delayed by the current spike
+  int spike_ms = 0;                         // this frame's extra command latency
+  std::int64_t last_apply = INT64_MIN;      // the queue's last apply tick
+  int camera_state = 0;                     // light step (1) and bump (2) in force
+  camera::CameraConfig camera_now;          // the camera as the faults leave it
+  std::vector<std::array<Vec2, 4>> cards;   // occluders drawn this frame (world corners)
   LatencyQueue<Commands> queue;
   ShotCounter shots;
   std::int64_t period = 0, latency = 0, end_tick = 0;
@@ -273,6 +331,32 @@ struct MatchRunner::Impl {
     const auto& at = o.faults.battery_out_s[i];
     return at && t >= *at;
   }
+  bool Removed(int i, double t) const {
+    const auto& at = o.faults.remove_s[i];
+    return at && t >= *at;
+  }
+  // An occlusion lasts `frames` control frames from the first at or after at_s.
+  bool OcclusionActive(std::int64_t tick, const Occlusion& oc) const {
+    const std::int64_t start = SecondsToTicks(oc.at_s);
+    return tick >= start && tick < start + static_cast<std::int64_t>(oc.frames) * period;
+  }
+  // The faults that change the picture: colour drift and occluder cards, drawn on a copy
+  // (never into the renderer's buffer).
+  void Disturb(camera::Frame& frame, double t) const {
+    const auto& drift = o.faults.color_drift;
+    if (frame.dropped || (!drift && cards.empty())) return;
+    cv::Mat img = frame.bgr.clone();
+    if (drift) ApplyColorDrift(img, *drift, t);
+    for (const auto& card : cards) {
+      std::vector<cv::Point> poly;
+      for (const Vec2& c : card) {
+        const cv::Point2d p = camera::ProjectPoint(camera_now.model, {c.x, c.y, 2.0 * ball_r});
+        poly.emplace_back(static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y)));
+      }
+      cv::fillConvexPoly(img, poly, cv::Scalar(128, 128, 128));
+    }
+    frame.bgr = img;
+  }
 };
 
 void MatchRunner::Impl::Sense() {
@@ -292,7 +376,63 @@ void MatchRunner::Impl::Sense() {
   }
   info.burst_dropped = burst_left > 0;
   if (burst_left > 0) --burst_left;
-  for (int i = 0; i < kNumRobots; ++i) info.battery_out[i] = BatteryOut(i, t);
+  for (int i = 0; i < kNumRobots; ++i) {
+    info.battery_out[i] = BatteryOut(i, t);
+    info.removed[i] = Removed(i, t);
+  }
+  // Slip bursts (per robot) and latency spikes: the same draws every frame, each on its
+  // own stream, so one fault's timing does not depend on the others or on the state.
+  if (faults.slip_burst_per_s > 0.0) {
+    for (int i = 0; i < kNumRobots; ++i) {
+      const bool start = Uniform(slip_rng, 0.0, 1.0) < faults.slip_burst_per_s * 1e-3 * period;
+      if (slip_left[i] == 0 && start) slip_left[i] = faults.slip_burst_frames;
+      slip_now[i] = slip_left[i] > 0;
+      if (slip_left[i] > 0) --slip_left[i];
+    }
+  }
+  info.slipping = slip_now;
+  spike_ms = 0;
+  if (faults.latency_spike_per_s > 0.0) {
+    const bool start =
+        Uniform(latency_rng, 0.0, 1.0) < faults.latency_spike_per_s * 1e-3 * period;
+    if (spike_left == 0 && start) spike_left = faults.latency_spike_frames;
+    if (spike_left > 0) {
+      spike_ms = faults.latency_spike_ms;
+      --spike_left;
+    }
+  }
+  info.latency_spike_ms = spike_ms;
+  // Occluders: a fixed card hides the ball while its centre is under it; a card that
+  // follows the ball always does.
+  cards.clear();
+  for (const Occlusion& oc : faults.occlusions) {
+    if (!OcclusionActive(tick, oc)) continue;
+    if (oc.rect_m) {
+      const auto& r = *oc.rect_m;
+      cards.push_back({Vec2{r[0], r[1]}, Vec2{r[2], r[1]}, Vec2{r[2], r[3]}, Vec2{r[0], r[3]}});
+      if (w.ball.pos.x >= r[0] && w.ball.pos.x <= r[2] && w.ball.pos.y >= r[1] &&
+          w.ball.pos.y <= r[3]) {
+        info.occluded = true;
+      }
+    } else {
+      const double h = 2.5 * ball_r;  // the card's half side: the ball and its blur
+      const Vec2 b = w.ball.pos;
+      cards.push_back({Vec2{b.x - h, b.y - h}, Vec2{b.x + h, b.y - h}, Vec2{b.x + h, b.y + h},
+                       Vec2{b.x - h, b.y + h}});
+      info.occluded = true;
+    }
+  }
+  // Light step and camera bump: the renderer changes, the calibration stays.
+  if (vision_mode && (faults.light_step || faults.camera_bump)) {
+    const int state = (faults.light_step && t >= faults.light_step->at_s ? 1 : 0) |
+                      (faults.camera_bump && t >= faults.camera_bump->at_s ? 2 : 0);
+    if (state != camera_state) {
+      camera_state = state;
+      camera_now = FaultedCamera(cfg, t);
+      vis->SetCamera(cfg, camera_now, seed);
+      info.camera_step = true;
+    }
+  }
 
   // 1. Measure: a camera frame through the vision pipeline, or noisy truth.
   overlay.release();
@@ -312,10 +452,12 @@ void MatchRunner::Impl::Sense() {
         windows ? vis->renderer.RenderWindows(w, *windows) : vis->renderer.Render(w);
     // An injected burst drops a rendered frame, so the renderer's stream stays as without it.
     if (info.burst_dropped) frame.dropped = true;
+    Disturb(frame, t);
     if (!frame.dropped) {
       det = vis->pipeline.Process(frame.bgr, t, hint, &frame.valid);
       if (det->incomplete) {
         frame = vis->renderer.Render(w);
+        Disturb(frame, t);
         det = vis->pipeline.Process(frame.bgr, t, hint);
       } else if (windows) {
         ++windowed;
@@ -344,7 +486,7 @@ void MatchRunner::Impl::Sense() {
       n = {Gaussian(noise_rng) * s, Gaussian(noise_rng) * s, Gaussian(noise_rng) * sh};
     if (!dropped && !info.burst_dropped) {
       info.measured = true;
-      info.ball_measured = Vec2{w.ball.pos.x + bx, w.ball.pos.y + by};
+      if (!info.occluded) info.ball_measured = Vec2{w.ball.pos.x + bx, w.ball.pos.y + by};
       for (int i = 0; i < kNumRobots; ++i) {
         const RobotState& r = w.robots[i];
         if (!r.active) continue;
@@ -375,6 +517,8 @@ void MatchRunner::Impl::Sense() {
 
   // 3. Predictors, with the capture time.
   predictor->Update(info.ball_measured, t);
+  info.ball_coasting = predictor->coasting();
+  if (info.ball_coasting) ++res.coasting_frames;
   for (int i = 0; i < kNumRobots; ++i) filters[i].Update(info.robots_measured[i], t);
   if (predictor->initialized()) {
     pending_pred.emplace_back(tick + latency, predictor->PredictAt(t + latency_s).pos);
@@ -384,6 +528,7 @@ void MatchRunner::Impl::Sense() {
   est.tick = tick;
   est.measured = info.measured;
   if (predictor->initialized()) est.ball = predictor->Estimate();
+  est.ball_coasting = info.ball_coasting;
   for (int i = 0; i < kNumRobots; ++i) {
     if (!filters[i].initialized()) continue;
     RobotState r;
@@ -461,7 +606,11 @@ PeriodEvents MatchRunner::Impl::Advance() {
     if (!w.robots[i].active) cmds[i] = {};
   }
   info.commands = cmds;
-  queue.Push(tick + latency, cmds);
+  // A latency spike delays this frame's commands; when it ends, later commands do not
+  // overtake earlier ones (they apply together, the newest winning).
+  const std::int64_t apply = std::max(tick + latency + spike_ms, last_apply);
+  last_apply = apply;
+  queue.Push(apply, cmds);
   shots.OnFrame(w, info.time_s);
   ++res.frames;
 
@@ -497,8 +646,19 @@ PeriodEvents MatchRunner::Impl::Advance() {
     const Vec2 ball_before = w.ball.pos;
     // Battery out acts on the physics tick: commands already queued get no power either.
     Commands drive = queue.At(w.tick);
+    const double ts = TickToSeconds(w.tick);
     for (int i = 0; i < kNumRobots; ++i) {
-      if (BatteryOut(i, TickToSeconds(w.tick))) drive[i] = {};
+      if (w.robots[i].active && Removed(i, ts)) {
+        sim.RemoveRobot(i);
+        filters[i].Reset();  // its team no longer sees it
+      }
+      if (BatteryOut(i, ts)) {
+        drive[i] = {};
+      } else if (slip_now[i]) {
+        // Slip: the wheels deliver only a share of the commanded speed.
+        drive[i].left_mps *= o.faults.slip_fraction;
+        drive[i].right_mps *= o.faults.slip_fraction;
+      }
     }
     const sim::StepEvents ev = sim.Step(drive);
     const double te = TickToSeconds(w.tick);

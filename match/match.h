@@ -26,6 +26,8 @@ enum SeedStream : std::uint64_t {
   kCameraSeedStream = 2,      ///< the renderer's noise, flicker, drops
   kTruthNoiseSeedStream = 3,  ///< truth-mode measurement noise
   kFaultSeedStream = 4,       ///< injected faults (drop bursts)
+  kSlipSeedStream = 5,        ///< injected wheel-slip bursts
+  kLatencySeedStream = 6,     ///< injected latency spikes
 };
 
 /// Every module's configuration for one match, consistent with each other
@@ -50,6 +52,10 @@ struct MatchConfig {
 /// Defaults of every module with the options applied (camera overrides,
 /// referee timing, period, latency). Throws std::invalid_argument on bad options.
 MatchConfig BuildMatchConfig(const MatchOptions& options);
+
+/// The camera of `config` as the faults leave it at `time_s` (light step, camera bump);
+/// the camera the vision was calibrated for is config.camera.
+camera::CameraConfig FaultedCamera(const MatchConfig& config, double time_s);
 
 /// The world at the start of the match (kickoff or the scenario's placement).
 WorldState InitialWorld(const MatchConfig& config);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace sb::match {
 namespace {
@@ -42,6 +43,61 @@ void Validate(const MatchOptions& o) {
   for (const auto& b : f.battery_out_s) {
     if (b && !(*b >= 0.0 && *b <= 86400.0)) {
       throw std::invalid_argument("faults.battery_out_s must be in [0, 86400]");
+    }
+  }
+  for (const auto& r : f.remove_s) {
+    if (r && !(*r >= 0.0 && *r <= 86400.0)) {
+      throw std::invalid_argument("faults.remove_s must be in [0, 86400]");
+    }
+  }
+  if (f.occlusions.size() > 1000) throw std::invalid_argument("faults.occlusions: at most 1000");
+  for (const Occlusion& oc : f.occlusions) {
+    if (!(oc.at_s >= 0.0 && oc.at_s <= 86400.0) || oc.frames < 1 || oc.frames > 100000) {
+      throw std::invalid_argument("faults.occlusions: at_s in [0, 86400], frames 1..100000");
+    }
+    if (oc.rect_m) {
+      const auto& r = *oc.rect_m;
+      for (double v : r) {
+        if (!std::isfinite(v)) throw std::invalid_argument("faults.occlusions.rect_m: not finite");
+      }
+      if (!(r[2] > r[0] && r[3] > r[1])) {
+        throw std::invalid_argument("faults.occlusions.rect_m: needs x0 < x1 and y0 < y1");
+      }
+    }
+  }
+  auto burst = [](double per_s, int frames, const char* name) {
+    if (!(per_s >= 0.0 && per_s <= 100.0) || frames < 0 || frames > 100000) {
+      throw std::invalid_argument(std::string("faults.") + name +
+                                  "_per_s must be in [0, 100], its frames 0..100000");
+    }
+    if (per_s > 0.0 && frames < 1) {
+      throw std::invalid_argument(std::string("faults.") + name + "_per_s needs " + name +
+                                  "_frames >= 1");
+    }
+  };
+  burst(f.slip_burst_per_s, f.slip_burst_frames, "slip_burst");
+  burst(f.latency_spike_per_s, f.latency_spike_frames, "latency_spike");
+  if (!(f.slip_fraction >= 0.0 && f.slip_fraction <= 1.0)) {
+    throw std::invalid_argument("faults.slip_fraction must be in [0, 1]");
+  }
+  if (f.latency_spike_ms < 0 || f.latency_spike_ms > 2000) {
+    throw std::invalid_argument("faults.latency_spike_ms must be 0..2000");
+  }
+  if (f.light_step && (!(f.light_step->at_s >= 0.0 && f.light_step->at_s <= 86400.0) ||
+                       !(f.light_step->gain > 0.0 && f.light_step->gain <= 4.0))) {
+    throw std::invalid_argument("faults.light_step: at_s in [0, 86400], gain in (0, 4]");
+  }
+  if (const auto& b = f.camera_bump) {
+    if (!(b->at_s >= 0.0 && b->at_s <= 86400.0) || !(std::fabs(b->du_px) <= 200.0) ||
+        !(std::fabs(b->dv_px) <= 200.0) || !(std::fabs(b->rot_deg) <= 45.0)) {
+      throw std::invalid_argument(
+          "faults.camera_bump: at_s in [0, 86400], shifts within 200 px, rot_deg within 45");
+    }
+  }
+  if (const auto& d = f.color_drift) {
+    if (!(std::fabs(d->hue_deg_per_min) <= 360.0) || !(std::fabs(d->gain_per_min) <= 10.0)) {
+      throw std::invalid_argument(
+          "faults.color_drift: hue_deg_per_min within 360, gain_per_min within 10");
     }
   }
   for (const auto& s : o.settings) s.gains.Validate();

@@ -48,21 +48,69 @@ struct TruthNoise {
   double drop_rate = 0.0;                   ///< probability a frame yields no measurement
 };
 
+/// The ball hidden from the camera (vision: a grey card drawn over it; truth: the ball
+/// measurement withheld) for `frames` control frames from `at_s`.
+struct Occlusion {
+  double at_s = 0.0;  ///< first hidden frame at or after this match time
+  int frames = 1;     ///< control frames it lasts
+  /// World rectangle (x0, y0, x1, y1) held 2 ball radii above the floor, hiding the ball
+  /// while it is inside; unset: a card that follows the ball and always hides it.
+  std::optional<std::array<double, 4>> rect_m;
+};
+
+/// The camera knocked at `at_s`: its pose moves, the vision keeps the old calibration.
+struct CameraBump {
+  double at_s = 0.0;    ///< from this match time on
+  double du_px = 0.0;   ///< picture shift right, pixels at the field plane (camera moves -x)
+  double dv_px = 0.0;   ///< picture shift down, pixels at the field plane (camera moves +y)
+  double rot_deg = 0.0; ///< camera yaw about the vertical (the picture turns about the nadir)
+};
+
+/// A step in the light: the camera's light_gain is multiplied by `gain` from `at_s`.
+struct LightStep {
+  double at_s = 0.0;  ///< from this match time on
+  double gain = 1.0;  ///< factor on imperfections.light_gain
+};
+
+/// Colours drifting with time (vision mode): from the match start the picture's hue turns
+/// and its gain changes linearly.
+struct ColorDrift {
+  double hue_deg_per_min = 0.0;  ///< hue rotation rate (degrees of hue per minute)
+  double gain_per_min = 0.0;     ///< gain change per minute (gain = 1 + rate t / 60, >= 0)
+};
+
 /// Faults injected into a match (issue 13). Seeded from the match seed on their own
-/// stream, so a match without faults plays exactly as before.
+/// streams, so a match without faults plays exactly as before.
 struct Faults {
   double drop_burst_per_s = 0.0;  ///< bursts of dropped frames start at this rate (per second)
   int drop_burst_frames = 0;      ///< consecutive frames each burst drops (both modes)
   /// Battery out: from this match time on, the robot's wheels get no drive (commanded 0,
   /// so its motors brake; the body stays on the pitch). Indexed by RobotIndex.
   std::array<std::optional<double>, kNumRobots> battery_out_s{};
+  /// Removal: at this match time the robot is taken off the pitch (inactive to the end).
+  std::array<std::optional<double>, kNumRobots> remove_s{};
+  std::vector<Occlusion> occlusions;  ///< the ball hidden for a while
+  /// Wheel slip: bursts start at this rate per robot (per second) ...
+  double slip_burst_per_s = 0.0;
+  int slip_burst_frames = 0;    ///< ... last this many control frames ...
+  double slip_fraction = 1.0;   ///< ... and the wheels deliver this share of the command
+  /// Latency spikes: bursts start at this rate (per second) ...
+  double latency_spike_per_s = 0.0;
+  int latency_spike_frames = 0;  ///< ... last this many frames ...
+  int latency_spike_ms = 0;      ///< ... and add this to the command latency
+  std::optional<LightStep> light_step;    ///< a step in the lighting (vision mode)
+  std::optional<CameraBump> camera_bump;  ///< the camera knocked (vision mode)
+  std::optional<ColorDrift> color_drift;  ///< colours drifting (vision mode)
   /// True when any fault is configured.
   bool Any() const {
-    for (const auto& b : battery_out_s) {
-      if (b) return true;
+    for (int i = 0; i < kNumRobots; ++i) {
+      if (battery_out_s[i] || remove_s[i]) return true;
     }
-    return drop_burst_per_s > 0.0;
+    return drop_burst_per_s > 0.0 || !occlusions.empty() || slip_burst_per_s > 0.0 ||
+           latency_spike_per_s > 0.0 || light_step || camera_bump || color_drift;
   }
+  /// True when a fault changes the camera's picture (vision mode).
+  bool Camera() const { return light_step || camera_bump || color_drift || !occlusions.empty(); }
 };
 
 /// One robot's starting placement in a scenario.

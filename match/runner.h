@@ -28,6 +28,7 @@ struct Estimates {
   std::int64_t tick = 0;          ///< capture tick
   bool measured = false;          ///< a frame was processed this period (not dropped)
   std::optional<BallState> ball;  ///< predictor estimate
+  bool ball_coasting = false;     ///< the estimate is the model's alone this frame (no measurement)
   std::array<std::optional<RobotState>, kNumRobots> robots{};  ///< filtered pose and twist
 };
 

@@ -640,6 +640,18 @@ void Sim::SetState(const WorldState& s) {
   impl_->Place(s);
 }
 
+void Sim::RemoveRobot(int index) {
+  if (index < 0 || index >= kNumRobots) throw std::invalid_argument("RemoveRobot: bad index");
+  Impl& m = *impl_;
+  m.robots[index]->SetEnabled(false);
+  m.robots[index]->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
+  m.robots[index]->SetAngularVelocity(0.0f);
+  RobotState& r = m.state.robots[index];
+  r.active = false;
+  r.twist = {};
+  r.wheel = {};
+}
+
 StepEvents Sim::Step(const std::array<WheelCommand, kNumRobots>& commands) {
   for (int i = 0; i < kNumRobots; ++i) {
     if (!std::isfinite(commands[i].left_mps) || !std::isfinite(commands[i].right_mps)) {

@@ -77,6 +77,9 @@ class Sim {
   /// Advances one 1 ms tick. Commands are indexed by RobotIndex, saturated to the
   /// top wheel speed; a non-finite command throws std::invalid_argument naming the robot.
   StepEvents Step(const std::array<WheelCommand, kNumRobots>& commands);
+  /// Takes robot `index` (RobotIndex) off the pitch for good: its body is disabled and it
+  /// is inactive from now on (placements keep it so). The referee's timers are untouched.
+  void RemoveRobot(int index);
   /// The configuration this world was built with.
   const SimConfig& config() const;
   /// Ticks the ball has been stuck so far (referee free-ball timer).

@@ -69,6 +69,7 @@ struct PredictorStats {
   int outliers = 0;      ///< measurements rejected by the gate
   int reinits = 0;       ///< re-initialisations after consecutive rejections
   int bad_time = 0;      ///< calls with NaN time or time going backwards (ignored)
+  int coasted = 0;       ///< updates of a running filter that fused no measurement (coasting)
   /// Exact equality.
   bool operator==(const PredictorStats&) const = default;
 };
@@ -124,6 +125,11 @@ class BallPredictor {
   virtual PredictorStats stats() const = 0;
   /// Which filter this is.
   virtual PredictorKind kind() const = 0;
+  /// Updates since the last fused measurement (missed, NaN or rejected as outliers);
+  /// 0 when the last update fused one or before the first.
+  virtual int coast_frames() const = 0;
+  /// Coasting: running on the model alone, the last update fused no measurement.
+  bool coasting() const { return initialized() && coast_frames() > 0; }
 };
 
 /// The predictor of `kind`. The config is validated (std::invalid_argument naming the field).

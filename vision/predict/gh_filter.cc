@@ -53,6 +53,7 @@ void GhBallFilter::Initialize(Vec2 z, double time_s) {
   }
   t_last_ = time_s;
   consecutive_rejects_ = 0;
+  coast_ = 0;
   last_reject_.reset();
 }
 
@@ -73,6 +74,8 @@ void GhBallFilter::Update(std::optional<Vec2> measurement, double time_s) {
   const double dt = time_s - t_last_;
   const BallState pred = PredictState(dt);
   if (!have) {  // predict only
+    ++coast_;
+    ++stats_.coasted;
     ax_ = {pred.pos.x, pred.vel.x};
     ay_ = {pred.pos.y, pred.vel.y};
     t_last_ = time_s;
@@ -88,12 +91,15 @@ void GhBallFilter::Update(std::optional<Vec2> measurement, double time_s) {
     }
     last_reject_ = z;
     last_reject_time_ = time_s;
+    ++coast_;
+    ++stats_.coasted;
     ax_ = {pred.pos.x, pred.vel.x};
     ay_ = {pred.pos.y, pred.vel.y};
     t_last_ = time_s;
     return;
   }
   consecutive_rejects_ = 0;
+  coast_ = 0;
   last_reject_.reset();
   const GhGains gains = NextGains();
   // The step on the predicted state (textbook: the same as GhStep on the estimate).

@@ -47,6 +47,7 @@ class GhBallFilter final : public BallPredictor {
   bool initialized() const override { return initialized_; }
   double last_time() const override { return t_last_; }
   PredictorStats stats() const override { return stats_; }
+  int coast_frames() const override { return coast_; }
   PredictorKind kind() const override { return PredictorKind::kGh; }
 
   /// The gains the next accepted measurement would use.
@@ -64,6 +65,7 @@ class GhBallFilter final : public BallPredictor {
   double t_last_ = 0.0;
   int n_ = 0;  // measurements in the fit so far (start-up gains index)
   int consecutive_rejects_ = 0;
+  int coast_ = 0;  // updates since the last fused measurement
   std::optional<Vec2> last_reject_;
   double last_reject_time_ = 0.0;
   PredictorStats stats_;

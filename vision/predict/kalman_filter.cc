@@ -49,6 +49,7 @@ void KalmanBallFilter::Initialize(Vec2 z, double time_s) {
   p_.diagonal() << sm2, sm2, sv2, sv2;
   t_last_ = time_s;
   consecutive_rejects_ = 0;
+  coast_ = 0;
   last_reject_.reset();
 }
 
@@ -87,7 +88,11 @@ void KalmanBallFilter::Update(std::optional<Vec2> measurement, double time_s) {
   const Matrix4 p_before = p_;
   Predict(dt);
   t_last_ = time_s;
-  if (!have) return;  // predict only
+  if (!have) {  // predict only
+    ++coast_;
+    ++stats_.coasted;
+    return;
+  }
 
   const Vec2 z = *measurement;
   const Eigen::Vector2d y(z.x - x_(0), z.y - x_(1));
@@ -105,9 +110,12 @@ void KalmanBallFilter::Update(std::optional<Vec2> measurement, double time_s) {
     }
     last_reject_ = z;
     last_reject_time_ = time_s;
+    ++coast_;
+    ++stats_.coasted;
     return;
   }
   consecutive_rejects_ = 0;
+  coast_ = 0;
   last_reject_.reset();
   if (last_d2_ > config_.maneuver_chi2 && dt > 0.0) {
     // A kick (or a bounce off a robot) between frames: add an acceleration impulse

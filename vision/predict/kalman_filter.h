@@ -32,6 +32,7 @@ class KalmanBallFilter final : public BallPredictor {
   bool initialized() const override { return initialized_; }
   double last_time() const override { return t_last_; }
   PredictorStats stats() const override { return stats_; }
+  int coast_frames() const override { return coast_; }
   PredictorKind kind() const override { return PredictorKind::kKalman; }
 
   /// State covariance at the last update.
@@ -52,6 +53,7 @@ class KalmanBallFilter final : public BallPredictor {
   double t_last_ = 0.0;
   double last_d2_ = 0.0;
   int consecutive_rejects_ = 0;
+  int coast_ = 0;  // updates since the last fused measurement
   std::optional<Vec2> last_reject_;
   double last_reject_time_ = 0.0;
   PredictorStats stats_;
