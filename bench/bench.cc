@@ -67,7 +67,11 @@ io::Record RunBenchMatch(const BenchOptions& b, std::int64_t index,
   rec.result.swapped = index % 2 == 1;
   // As it reads back from a JSONL file (figures rounded to 1e-6), so a summary is
   // the same whether its records came from memory, a file, a resumed run or a merge.
-  return io::RecordFromJson(io::ToJson(rec));
+  io::Record back = io::RecordFromJson(io::ToJson(rec));
+  // The coasting count is in the file only for runs with faults (records without them stay
+  // as they were); an exact integer, so keeping it changes no summary.
+  back.result.coasting_frames = rec.result.coasting_frames;
+  return back;
 }
 
 std::vector<io::Record> RunBench(const BenchOptions& b, const std::vector<std::int64_t>& indices,

@@ -48,15 +48,19 @@ void ScenarioProbe::OnFrame(const FrameInfo& info) {
       if (d >= -0.002 && !contact_s_) contact_s_ = info.time_s;
     }
   }
-  // Faults: frames until the ball is measured again after each injected burst.
-  if (info.burst_dropped) {
-    if (!in_burst_) ++bursts_;
-    in_burst_ = true;
+  // Faults: frames until the ball is measured again after each blind spell (injected
+  // burst or occlusion), and from a light step or camera bump on.
+  const bool blind = info.burst_dropped || info.occluded;
+  if (info.burst_dropped && !in_burst_) ++bursts_;
+  in_burst_ = info.burst_dropped;
+  if (blind) {
+    if (!in_gap_) ++gaps_;
+    in_gap_ = true;
     if (waiting_) worst_reacquire_ = std::max(worst_reacquire_, *waiting_);
-    waiting_.reset();  // a new burst before re-acquiring: counted from its end
+    waiting_.reset();  // a new spell before re-acquiring: counted from its end
   } else {
-    if (in_burst_) waiting_ = 0;
-    in_burst_ = false;
+    if (in_gap_ || info.camera_step) waiting_ = 0;
+    in_gap_ = false;
     if (waiting_) {
       if (info.ball_measured) {
         worst_reacquire_ = std::max(worst_reacquire_, *waiting_);
@@ -66,6 +70,31 @@ void ScenarioProbe::OnFrame(const FrameInfo& info) {
       }
     }
   }
+  if (info.camera_step) ++camera_steps_;
+  if (info.ball_coasting) ++coasting_;
+  if (info.occluded) {
+    ++occluded_;
+    if (info.ball_measured) ++occluded_measured_;
+    if (!info.ball_coasting) ++occluded_not_coasting_;
+  }
+  const double vmax = robot_.max_wheel_speed_mps;
+  for (const WheelCommand& c : info.commands) {
+    for (double v : {c.left_mps, c.right_mps}) {
+      if (!std::isfinite(v) || std::fabs(v) > vmax + 1e-9) ++over_limit_;
+      if (std::isfinite(v)) max_cmd_ = std::max(max_cmd_, std::fabs(v));
+    }
+  }
+  for (int i = 0; i < kNumRobots; ++i) {
+    if (info.slipping[i] && w.robots[i].active) ++slip_frames_;
+    if (!info.removed[i]) continue;
+    if (!removed_at_[i]) {
+      removed_at_[i] = true;  // removed during the ticks after this frame
+      ++removed_;
+    } else if (w.robots[i].active || info.robots_measured[i]) {
+      ++removed_seen_;
+    }
+  }
+  if (info.latency_spike_ms > 0) ++spike_frames_;
   for (int i = 0; i < kNumRobots; ++i) {
     if (!info.battery_out[i]) continue;
     const Vec2 p{w.robots[i].pose.x, w.robots[i].pose.y};
@@ -197,11 +226,50 @@ ScenarioOutcome Evaluate(const Scenario& s, const MatchResult& r, const Scenario
   }
   if (e.reacquire_within_frames) {
     const int worst = probe.worst_reacquire_frames();
-    out.checks.push_back({"reacquire_within_frames",
-                          probe.bursts() > 0 && worst <= *e.reacquire_within_frames,
-                          std::to_string(probe.bursts()) + " drop bursts, ball measured again " +
-                              std::to_string(worst) + " frames after one at most (limit " +
-                              std::to_string(*e.reacquire_within_frames) + ")"});
+    const int gaps = probe.gaps() + probe.camera_steps();
+    out.checks.push_back(
+        {"reacquire_within_frames", gaps > 0 && worst <= *e.reacquire_within_frames,
+         std::to_string(probe.gaps()) + " blind spells (" + std::to_string(probe.bursts()) +
+             " drop bursts), " + std::to_string(probe.camera_steps()) +
+             " camera steps; ball measured again " + std::to_string(worst) +
+             " frames after one at most (limit " + std::to_string(*e.reacquire_within_frames) +
+             ")"});
+  }
+  if (e.coasting_frames_above) {
+    out.checks.push_back(
+        {"coasting_frames_above", probe.coasting_frames() > *e.coasting_frames_above,
+         "the ball predictor coasted " + std::to_string(probe.coasting_frames()) +
+             " frames (more than " + std::to_string(*e.coasting_frames_above) + " wanted)"});
+  }
+  if (e.coasts_while_occluded) {
+    const bool ok = probe.occluded_frames() > 0 && probe.occluded_measured() == 0 &&
+                    probe.occluded_not_coasting() == 0;
+    out.checks.push_back(
+        {"coasts_while_occluded", ok,
+         std::to_string(probe.occluded_frames()) + " occluded frames: ball measured in " +
+             std::to_string(probe.occluded_measured()) + ", predictor not coasting in " +
+             std::to_string(probe.occluded_not_coasting())});
+  }
+  if (e.wheel_commands_within_limits) {
+    out.checks.push_back({"wheel_commands_within_limits", probe.commands_over_limit() == 0,
+                          std::to_string(probe.commands_over_limit()) +
+                              " wheel commands over the limit, largest " +
+                              fmt(probe.max_command_mps()) + " m/s"});
+  }
+  if (e.removed_robots_gone) {
+    out.checks.push_back(
+        {"removed_robots_gone", probe.robots_removed() > 0 && probe.removed_seen_frames() == 0,
+         std::to_string(probe.robots_removed()) + " robots removed, on the pitch or seen in " +
+             std::to_string(probe.removed_seen_frames()) + " frames after"});
+  }
+  if (e.slip_frames_above) {
+    out.checks.push_back({"slip_frames_above", probe.slip_frames() > *e.slip_frames_above,
+                          std::to_string(probe.slip_frames()) + " robot-frames of wheel slip"});
+  }
+  if (e.latency_spike_frames_above) {
+    out.checks.push_back(
+        {"latency_spike_frames_above", probe.latency_spike_frames() > *e.latency_spike_frames_above,
+         std::to_string(probe.latency_spike_frames()) + " frames with a latency spike"});
   }
   if (e.battery_out_moves_below_m) {
     const double m = probe.battery_out_moved_m();

@@ -54,6 +54,30 @@ class ScenarioProbe : public match::MatchObserver {
   int worst_reacquire_frames() const {
     return waiting_ ? std::max(worst_reacquire_, *waiting_) : worst_reacquire_;
   }
+  /// Blind spells seen: runs of frames burst-dropped or with the ball occluded.
+  int gaps() const { return gaps_; }
+  /// Light steps and camera bumps seen.
+  int camera_steps() const { return camera_steps_; }
+  /// Frames the ball predictor coasted.
+  int coasting_frames() const { return coasting_; }
+  /// Frames the ball was under an injected occluder.
+  int occluded_frames() const { return occluded_; }
+  /// Of those, frames the ball was measured anyway / the predictor did not coast.
+  int occluded_measured() const { return occluded_measured_; }
+  /// Of occluded frames, those the predictor did not coast.
+  int occluded_not_coasting() const { return occluded_not_coasting_; }
+  /// Wheel commands issued beyond the top wheel speed (or not finite).
+  int commands_over_limit() const { return over_limit_; }
+  /// The largest wheel command issued (|m/s|).
+  double max_command_mps() const { return max_cmd_; }
+  /// Robots removed (faults), and frames one was on the pitch or seen after removal.
+  int robots_removed() const { return removed_; }
+  /// Frames a removed robot was still active or measured after its removal frame.
+  int removed_seen_frames() const { return removed_seen_; }
+  /// Robot-frames of wheel slip.
+  int slip_frames() const { return slip_frames_; }
+  /// Frames with a latency spike.
+  int latency_spike_frames() const { return spike_frames_; }
   /// Robots whose battery went out.
   int batteries_out() const { return batteries_out_; }
   /// The farthest any of them got from where it was when its battery went out (m).
@@ -75,6 +99,12 @@ class ScenarioProbe : public match::MatchObserver {
   int bursts_ = 0;
   std::optional<int> waiting_;  // frames since the last burst ended without the ball
   int worst_reacquire_ = 0;
+  bool in_gap_ = false;
+  int gaps_ = 0, camera_steps_ = 0, coasting_ = 0, occluded_ = 0, occluded_measured_ = 0,
+      occluded_not_coasting_ = 0, over_limit_ = 0, removed_ = 0, removed_seen_ = 0,
+      slip_frames_ = 0, spike_frames_ = 0;
+  double max_cmd_ = 0.0;
+  std::array<bool, kNumRobots> removed_at_{};
   std::array<std::optional<Vec2>, kNumRobots> battery_at_{};
   int batteries_out_ = 0;
   double battery_moved_m_ = 0.0;

@@ -204,7 +204,8 @@ json RunJson(const match::MatchOptions& o, std::uint64_t base_seed, std::int64_t
                              {"frames", f.latency_spike_frames},
                              {"ms", f.latency_spike_ms}};
     }
-    if (f.light_step) jf["light_step"] = {{"at_s", f.light_step->at_s}, {"gain", f.light_step->gain}};
+    if (f.light_step)
+      jf["light_step"] = {{"at_s", f.light_step->at_s}, {"gain", f.light_step->gain}};
     if (f.camera_bump) {
       jf["camera_bump"] = {{"at_s", f.camera_bump->at_s},
                            {"du_px", f.camera_bump->du_px},

@@ -156,7 +156,8 @@ void ReadBurst(StrictMap& f, const std::string& rate_key, double* rate,
                const std::string& frames_key, int* frames) {
   GetChecked(f, rate_key, rate, 0.0, 100.0);
   GetChecked(f, frames_key, frames, 0, 100000);
-  if (*rate > 0.0 && *frames < 1) f.Fail(f.Raw(rate_key), rate_key, "needs " + frames_key + " >= 1");
+  if (*rate > 0.0 && *frames < 1)
+    f.Fail(f.Raw(rate_key), rate_key, "needs " + frames_key + " >= 1");
 }
 
 // The faults beyond drop bursts and battery out (match/options.h, struct Faults).
@@ -182,7 +183,8 @@ void ReadMoreFaults(StrictMap& f, match::Faults* x) {
       if (c.Has("rect_m")) {
         const YAML::Node rn = c.Raw("rect_m");
         const auto v = ReadNumbers(c, "rect_m", 4, 4);
-        if (!(v[2] > v[0] && v[3] > v[1])) c.Fail(rn, "rect_m", "needs [x0, y0, x1, y1] with x0 < x1, y0 < y1");
+        if (!(v[2] > v[0] && v[3] > v[1]))
+          c.Fail(rn, "rect_m", "needs [x0, y0, x1, y1] with x0 < x1, y0 < y1");
         oc.rect_m = std::array<double, 4>{v[0], v[1], v[2], v[3]};
       }
       c.Finish();
@@ -257,6 +259,18 @@ void ReadExpectations(StrictMap& e, TeamColor test_team, Expectations* x) {
     x->reacquire_within_frames = n;
   }
   GetOptional(e, "battery_out_moves_below_m", &x->battery_out_moves_below_m, 0.0, 10.0);
+  for (const auto& [key, out] :
+       {std::pair{"coasting_frames_above", &x->coasting_frames_above},
+        std::pair{"slip_frames_above", &x->slip_frames_above},
+        std::pair{"latency_spike_frames_above", &x->latency_spike_frames_above}}) {
+    if (!e.Has(key)) continue;
+    int n = 0;
+    GetChecked(e, key, &n, 0, 100000000);
+    *out = n;
+  }
+  e.Get("coasts_while_occluded", &x->coasts_while_occluded);
+  e.Get("wheel_commands_within_limits", &x->wheel_commands_within_limits);
+  e.Get("removed_robots_gone", &x->removed_robots_gone);
   e.Get("robots_stay_inside", &x->robots_stay_inside);
   const bool has_reach = e.Has("robot_reaches_pose_within_s");
   const YAML::Node reach = e.Raw("robot_reaches_pose_within_s");

@@ -98,8 +98,7 @@ camera::CameraConfig FaultedCamera(const MatchConfig& config, double t) {
     const CameraBump& b = *f.camera_bump;
     // A picture shift of n px at the field plane under the camera moves the camera by
     // n * height / f_px the other way (u along world +x, v along world -y).
-    const double f_px =
-        0.5 * c.model.height_px / std::tan(DegToRad(0.5 * c.model.fov_y_deg));
+    const double f_px = 0.5 * c.model.height_px / std::tan(DegToRad(0.5 * c.model.fov_y_deg));
     const double m_per_px = c.model.position.z / f_px;
     c.model.position.x -= b.du_px * m_per_px;
     c.model.position.y += b.dv_px * m_per_px;
@@ -298,7 +297,7 @@ struct MatchRunner::Impl {
   Rng fault_rng;
   Rng slip_rng;
   Rng latency_rng;
-  int burst_left = 0;  // frames still to drop in the current injected burst
+  int burst_left = 0;                       // frames still to drop in the current injected burst
   std::array<int, kNumRobots> slip_left{};  // frames still to slip, per robot
   std::array<bool, kNumRobots> slip_now{};  // slipping in this period's physics ticks
   int spike_left = 0;                       // frames still delayed by the current spike
@@ -393,8 +392,7 @@ void MatchRunner::Impl::Sense() {
   info.slipping = slip_now;
   spike_ms = 0;
   if (faults.latency_spike_per_s > 0.0) {
-    const bool start =
-        Uniform(latency_rng, 0.0, 1.0) < faults.latency_spike_per_s * 1e-3 * period;
+    const bool start = Uniform(latency_rng, 0.0, 1.0) < faults.latency_spike_per_s * 1e-3 * period;
     if (spike_left == 0 && start) spike_left = faults.latency_spike_frames;
     if (spike_left > 0) {
       spike_ms = faults.latency_spike_ms;
@@ -402,7 +400,7 @@ void MatchRunner::Impl::Sense() {
     }
   }
   info.latency_spike_ms = spike_ms;
-  // Occluders: a fixed card hides the ball while its centre is under it; a card that
+  // Occluders: a fixed card hides the ball while the whole ball is under it; a card that
   // follows the ball always does.
   cards.clear();
   for (const Occlusion& oc : faults.occlusions) {
@@ -410,8 +408,10 @@ void MatchRunner::Impl::Sense() {
     if (oc.rect_m) {
       const auto& r = *oc.rect_m;
       cards.push_back({Vec2{r[0], r[1]}, Vec2{r[2], r[1]}, Vec2{r[2], r[3]}, Vec2{r[0], r[3]}});
-      if (w.ball.pos.x >= r[0] && w.ball.pos.x <= r[2] && w.ball.pos.y >= r[1] &&
-          w.ball.pos.y <= r[3]) {
+      // Hidden: the whole ball under the card, with a margin for its motion blur.
+      const double m = 1.25 * ball_r;
+      if (w.ball.pos.x >= r[0] + m && w.ball.pos.x <= r[2] - m && w.ball.pos.y >= r[1] + m &&
+          w.ball.pos.y <= r[3] - m) {
         info.occluded = true;
       }
     } else {

@@ -24,11 +24,11 @@ struct FrameInfo {
   std::array<bool, kNumRobots> battery_out{};  ///< robots whose battery is out (faults)
   std::array<bool, kNumRobots> removed{};      ///< robots taken off the pitch (faults)
   std::array<bool, kNumRobots> slipping{};     ///< robots in a wheel-slip burst (faults)
-  bool occluded = false;       ///< the ball is under an injected occluder (faults)
+  bool occluded = false;                       ///< the ball is under an injected occluder (faults)
   bool camera_step = false;    ///< a light step or camera bump took effect this frame (faults)
   int latency_spike_ms = 0;    ///< extra command latency of this frame (faults)
   bool ball_coasting = false;  ///< the ball predictor ran without a measurement this frame
-  std::optional<Vec2> ball_measured;           ///< vision / noisy-truth ball
+  std::optional<Vec2> ball_measured;                             ///< vision / noisy-truth ball
   std::array<std::optional<Pose2>, kNumRobots> robots_measured;  ///< per RobotIndex
   BallState ball_estimate;                                       ///< predictor estimate at time_s
   Vec2 ball_predicted;                                           ///< predictor at time_s + latency

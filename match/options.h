@@ -54,16 +54,17 @@ struct Occlusion {
   double at_s = 0.0;  ///< first hidden frame at or after this match time
   int frames = 1;     ///< control frames it lasts
   /// World rectangle (x0, y0, x1, y1) held 2 ball radii above the floor, hiding the ball
-  /// while it is inside; unset: a card that follows the ball and always hides it.
+  /// while all of it is under the card (its centre 1.25 radii inside); unset: a card that
+  /// follows the ball and always hides it.
   std::optional<std::array<double, 4>> rect_m;
 };
 
 /// The camera knocked at `at_s`: its pose moves, the vision keeps the old calibration.
 struct CameraBump {
-  double at_s = 0.0;    ///< from this match time on
-  double du_px = 0.0;   ///< picture shift right, pixels at the field plane (camera moves -x)
-  double dv_px = 0.0;   ///< picture shift down, pixels at the field plane (camera moves +y)
-  double rot_deg = 0.0; ///< camera yaw about the vertical (the picture turns about the nadir)
+  double at_s = 0.0;     ///< from this match time on
+  double du_px = 0.0;    ///< picture shift right, pixels at the field plane (camera moves -x)
+  double dv_px = 0.0;    ///< picture shift down, pixels at the field plane (camera moves +y)
+  double rot_deg = 0.0;  ///< camera yaw about the vertical (the picture turns about the nadir)
 };
 
 /// A step in the light: the camera's light_gain is multiplied by `gain` from `at_s`.
@@ -92,12 +93,12 @@ struct Faults {
   std::vector<Occlusion> occlusions;  ///< the ball hidden for a while
   /// Wheel slip: bursts start at this rate per robot (per second) ...
   double slip_burst_per_s = 0.0;
-  int slip_burst_frames = 0;    ///< ... last this many control frames ...
-  double slip_fraction = 1.0;   ///< ... and the wheels deliver this share of the command
+  int slip_burst_frames = 0;   ///< ... last this many control frames ...
+  double slip_fraction = 1.0;  ///< ... and the wheels deliver this share of the command
   /// Latency spikes: bursts start at this rate (per second) ...
   double latency_spike_per_s = 0.0;
-  int latency_spike_frames = 0;  ///< ... last this many frames ...
-  int latency_spike_ms = 0;      ///< ... and add this to the command latency
+  int latency_spike_frames = 0;           ///< ... last this many frames ...
+  int latency_spike_ms = 0;               ///< ... and add this to the command latency
   std::optional<LightStep> light_step;    ///< a step in the lighting (vision mode)
   std::optional<CameraBump> camera_bump;  ///< the camera knocked (vision mode)
   std::optional<ColorDrift> color_drift;  ///< colours drifting (vision mode)

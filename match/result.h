@@ -78,7 +78,7 @@ struct MatchResult {
   int free_balls = 0;                    ///< free-ball placements
   VisionMetrics vision;                  ///< vision errors
   ErrorStats predictor_mm;               ///< predicted ball (at now + latency) vs truth then
-  int coasting_frames = 0;  ///< frames the ball predictor ran without a measurement (coasted)
+  int coasting_frames = 0;               ///< frames the ball predictor coasted (no measurement)
   std::vector<GoalEvent> goals;          ///< every goal
   std::uint64_t final_hash = 0;          ///< Hash() of the final world state
   /// Per team colour (yellow, blue): each fuzzy rule's activation share over the match

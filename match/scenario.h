@@ -43,12 +43,27 @@ struct Expectations {
   std::vector<PoseWithin> reach;                 ///< robot_reaches_pose_within_s
   std::optional<double> robot_contact_within_s;  ///< two robots touch (within 2 mm) by then
   std::optional<double> robot_overlap_mm_below;  ///< robot bodies never overlap this much
-  /// Faults: after every injected drop burst the ball is measured again within this many
-  /// frames (0 = the first frame after it); fails when no burst happened.
+  /// Faults: after every injected drop burst or occlusion the ball is measured again within
+  /// this many frames (0 = the first frame after it), and within this many frames of a light
+  /// step or camera bump (0 = in the frame of the step); fails when none happened.
   std::optional<int> reacquire_within_frames;
   /// Faults: each robot whose battery went out moves less than this from where it was
   /// then, to the end; fails when no battery went out.
   std::optional<double> battery_out_moves_below_m;
+  /// Faults: the ball predictor coasted (ran without a measurement) more than this many
+  /// frames over the match.
+  std::optional<int> coasting_frames_above;
+  /// Faults: in every frame the ball was under an injected occluder it was not measured and
+  /// the predictor coasted; fails when the ball was never occluded.
+  bool coasts_while_occluded = false;
+  /// Every wheel command issued is finite and within the robot's top wheel speed.
+  bool wheel_commands_within_limits = false;
+  /// Faults: each removed robot is off the pitch and unseen from the frame after its
+  /// removal time; fails when no robot was removed.
+  bool removed_robots_gone = false;
+  std::optional<int> slip_frames_above;  ///< faults: robot-frames of wheel slip, more than
+  std::optional<int>
+      latency_spike_frames_above;  ///< faults: frames with a latency spike, more than
   bool robots_stay_inside = true;  ///< invariant: every robot on the pitch (sim::InsidePitch)
 };
 

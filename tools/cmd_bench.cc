@@ -30,7 +30,7 @@ struct BenchArgs {
   match::MatchOptions cli;  // values given on the command line
   int matches = 10, jobs = 1;
   std::uint64_t seed = 1;
-  std::string out, shard, sweep, plot, config, rss_log;
+  std::string out, shard, sweep, plot, vision_plot, config, rss_log;
   DrillKind drill = DrillKind::kShoot;
   bool json = false, resume = false, check_invariants = false;
   bench::Plant plant = bench::Plant::kDynamic;
@@ -119,8 +119,12 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
   auto pat = std::make_shared<PatternArgs>();
   AddPatternOptions(c, pat.get());
   auto* o_sweep =
-      c->add_option("--sweep", a->sweep, "noise=0,1,2,4 or latency=35,70,...: goal rate per value");
+      c->add_option("--sweep", a->sweep,
+                    "noise=0,1,2,4, latency=35,70, drop=0,0.2, bump=0,4 (px) or light=1,0.5 "
+                    "(gain): goal rate per value");
   auto* o_plot = c->add_option("--plot", a->plot, "sweep: PNG plot");
+  auto* o_vplot = c->add_option("--vision-plot", a->vision_plot,
+                                "sweep: PNG plot of the vision's ball and robot error");
   c->callback([=] {
     *run = [=]() -> int {
       const bool drill = o_drill->count() > 0, sweep = o_sweep->count() > 0;
@@ -135,6 +139,7 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
              "--trials and --time-limit apply to --drill only");
       Refuse(!(sweep || (drill && a->drill == DrillKind::kPosture)) && o_plot->count(),
              "--plot applies to --sweep and --drill posture only");
+      Refuse(!sweep && o_vplot->count(), "--vision-plot applies to --sweep only");
       Refuse(o_resume->count() && !o_out->count(), "--resume needs --out FILE");
       Refuse(o_plant->count() && !(drill && a->drill == DrillKind::kPosture),
              "--plant applies to --drill posture only");
@@ -170,7 +175,11 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
       io::CheckOutputPath("--out", a->out, inputs);
       io::CheckOutputPath("--plot", a->plot, inputs, /*image=*/true);
       io::CheckOutputPath("--rss-log", a->rss_log, inputs);
-      io::CheckDistinctOutputs({{"--out", a->out}, {"--plot", a->plot}, {"--rss-log", a->rss_log}});
+      io::CheckOutputPath("--vision-plot", a->vision_plot, inputs, /*image=*/true);
+      io::CheckDistinctOutputs({{"--out", a->out},
+                                {"--plot", a->plot},
+                                {"--vision-plot", a->vision_plot},
+                                {"--rss-log", a->rss_log}});
 
       // Drills compare the home and the away controller (with their gains and rules).
       std::vector<bench::DrillEntry> entries = {
@@ -290,6 +299,19 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
           }
           io::WriteImage(a->plot, report::DrawIntervalPlot(series, bench::SweepAxisLabel(s),
                                                            "goals per match (95% CI)"));
+        }
+        if (!a->vision_plot.empty()) {
+          std::vector<report::IntervalSeries> series(2);
+          series[0].label = "ball";
+          series[1].label = "robots";
+          for (const auto& p : points) {
+            const auto& e = p.ball_rmse_mm;
+            const auto& r = p.robot_rmse_mm;
+            series[0].points.push_back({p.value, e.mean, e.lo, e.hi});
+            series[1].points.push_back({p.value, r.mean, r.lo, r.hi});
+          }
+          io::WriteImage(a->vision_plot, report::DrawIntervalPlot(series, bench::SweepAxisLabel(s),
+                                                                  "vision error, RMS mm (95% CI)"));
         }
         if (a->json) {
           std::cout << j.dump(2) << "\n";

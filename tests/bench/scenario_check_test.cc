@@ -124,5 +124,70 @@ TEST(ScenarioCheckTest, FaultChecksCountReacquisitionAndBatteryDrift) {
   EXPECT_EQ(probe.worst_reacquire_frames(), 3);
 }
 
+// The later fault checks from synthetic frames: coasting through an occlusion, wheel
+// commands against the limit, a removed robot still seen, slip and spike frames, and a
+// camera step starting a re-acquisition wait.
+TEST(ScenarioCheckTest, OcclusionLimitRemovalSlipAndSpikeChecks) {
+  Scenario s = ParseScenario(
+      "expect: {coasts_while_occluded: true, wheel_commands_within_limits: true,\n"
+      "         removed_robots_gone: true, slip_frames_above: 1,\n"
+      "         latency_spike_frames_above: 0, coasting_frames_above: 2,\n"
+      "         reacquire_within_frames: 1}\n",
+      "f.yaml");
+  MatchResult r;
+  r.home.color = TeamColor::kYellow;
+  r.away.color = TeamColor::kBlue;
+  {
+    ScenarioProbe none(s.expect, FieldGeometry{}, RobotParams{});
+    const ScenarioOutcome o = Evaluate(s, r, none);
+    EXPECT_FALSE(o.expectations_met);  // nothing happened: nothing was shown
+  }
+  ScenarioProbe probe(s.expect, FieldGeometry{}, RobotParams{});
+  WorldState w;
+  FrameInfo info;
+  info.truth = &w;
+  // frame 0: clean; 1-2: occluded, coasting; 3: ball back; 4: camera step, not found;
+  // 5: found. Robot 3 removed from frame 1, slipping robot 0 in frames 2-3, a spike in 4.
+  for (int k = 0; k < 6; ++k) {
+    info.occluded = k == 1 || k == 2;
+    info.ball_coasting = info.occluded || k == 4;
+    info.camera_step = k == 4;
+    info.ball_measured = (info.occluded || k == 4) ? std::nullopt : std::optional<Vec2>(Vec2{});
+    info.removed[3] = k >= 1;
+    w.robots[3].active = k <= 1;
+    info.slipping[0] = k == 2 || k == 3;
+    info.latency_spike_ms = k == 4 ? 70 : 0;
+    info.commands[0] = {1.2, -1.2};
+    probe.OnFrame(info);
+  }
+  EXPECT_EQ(probe.occluded_frames(), 2);
+  EXPECT_EQ(probe.occluded_measured(), 0);
+  EXPECT_EQ(probe.occluded_not_coasting(), 0);
+  EXPECT_EQ(probe.coasting_frames(), 3);
+  EXPECT_EQ(probe.gaps(), 1);
+  EXPECT_EQ(probe.camera_steps(), 1);
+  EXPECT_EQ(probe.worst_reacquire_frames(), 1);
+  EXPECT_EQ(probe.robots_removed(), 1);
+  EXPECT_EQ(probe.removed_seen_frames(), 0);
+  EXPECT_EQ(probe.slip_frames(), 2);
+  EXPECT_EQ(probe.latency_spike_frames(), 1);
+  EXPECT_EQ(probe.commands_over_limit(), 0);
+  ScenarioOutcome o = Evaluate(s, r, probe);
+  for (const auto& c : o.checks) EXPECT_TRUE(c.passed) << c.name << ": " << c.measured;
+  // A command over the limit, a measured occluded ball, a removed robot seen again.
+  info.commands[1] = {1.3, 0.0};
+  info.occluded = true;
+  info.ball_coasting = false;
+  info.ball_measured = Vec2{};
+  info.robots_measured[3] = Pose2{};
+  probe.OnFrame(info);
+  EXPECT_EQ(probe.commands_over_limit(), 1);
+  EXPECT_EQ(probe.removed_seen_frames(), 1);
+  o = Evaluate(s, r, probe);
+  int failed = 0;
+  for (const auto& c : o.checks) failed += !c.passed;
+  EXPECT_EQ(failed, 3);  // occlusion, limits, removal
+}
+
 }  // namespace
 }  // namespace sb::bench

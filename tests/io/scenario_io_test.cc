@@ -140,5 +140,51 @@ TEST(ScenarioIoTest, FaultsAreReadAndCheckedWithTheirLine) {
             std::string::npos);
 }
 
+TEST(ScenarioIoTest, TheLaterFaultsAreReadWithTheirLine) {
+  const Scenario s = ParseScenario(
+      "faults:\n"
+      "  remove_s: {blue1: 2.5}\n"
+      "  occlusions: [{at_s: 1, frames: 4}, {at_s: 2, frames: 6, rect_m: [0, 0, 0.2, 0.1]}]\n"
+      "  slip_burst_per_s: 0.5\n  slip_burst_frames: 7\n  slip_fraction: 0.25\n"
+      "  latency_spike_per_s: 1\n  latency_spike_frames: 3\n  latency_spike_ms: 70\n"
+      "  light_step: {at_s: 4, gain: 0.5}\n"
+      "  camera_bump: {at_s: 3, shift_px: [2, -1], rot_deg: 0.5}\n"
+      "  color_drift: {hue_deg_per_min: 10, gain_per_min: -0.1}\n"
+      "expect: {coasting_frames_above: 3, coasts_while_occluded: true,\n"
+      "         wheel_commands_within_limits: true, removed_robots_gone: true,\n"
+      "         slip_frames_above: 1, latency_spike_frames_above: 2}\n",
+      "f.yaml");
+  const match::Faults& f = s.options.faults;
+  EXPECT_EQ(f.remove_s[RobotIndex({TeamColor::kBlue, 1})], 2.5);
+  ASSERT_EQ(f.occlusions.size(), 2u);
+  EXPECT_EQ(f.occlusions[0].frames, 4);
+  EXPECT_FALSE(f.occlusions[0].rect_m);
+  EXPECT_EQ((*f.occlusions[1].rect_m)[2], 0.2);
+  EXPECT_EQ(f.slip_burst_frames, 7);
+  EXPECT_EQ(f.slip_fraction, 0.25);
+  EXPECT_EQ(f.latency_spike_ms, 70);
+  EXPECT_EQ(f.light_step->gain, 0.5);
+  EXPECT_EQ(f.camera_bump->du_px, 2.0);
+  EXPECT_EQ(f.camera_bump->dv_px, -1.0);
+  EXPECT_EQ(f.camera_bump->rot_deg, 0.5);
+  EXPECT_EQ(f.color_drift->gain_per_min, -0.1);
+  EXPECT_TRUE(f.Any());
+  EXPECT_EQ(s.expect.coasting_frames_above, 3);
+  EXPECT_TRUE(s.expect.coasts_while_occluded);
+  EXPECT_TRUE(s.expect.wheel_commands_within_limits);
+  EXPECT_TRUE(s.expect.removed_robots_gone);
+  EXPECT_EQ(s.expect.slip_frames_above, 1);
+  EXPECT_EQ(s.expect.latency_spike_frames_above, 2);
+  EXPECT_EQ(ErrorOf("faults:\n  occlusions: [{frames: 3}]\n"),
+            "s.yaml:2: faults.occlusions.at_s: is missing");
+  EXPECT_EQ(ErrorOf("faults:\n  light_step: {gain: 0.5, at: 1}\n"),
+            "s.yaml:2: faults.light_step.at: unknown key");
+  EXPECT_EQ(ErrorOf("faults: {slip_burst_per_s: 1}\n"),
+            "s.yaml:1: faults.slip_burst_per_s: needs slip_burst_frames >= 1");
+  EXPECT_NE(ErrorOf("faults:\n  camera_bump: {rot_deg: .inf}\n")
+                .find("s.yaml:2: faults.camera_bump.rot_deg: must be in"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace sb::io

@@ -10,12 +10,13 @@ sb_add_test(match_loop_test SOURCES match_test.cc LIBS sb::match sb::io sb::repo
 set(SB_SCENARIOS_BOTH
   static_shot_right static_shot_left static_shot_wing rolling_intercept facing_away
   turn_in_place wall_bounce shot_around_goalkeeper goalkeeper_save ball_in_corner
-  extra_latency truth_noise zero_latency fault_drop_bursts fault_battery_out)
+  extra_latency truth_noise zero_latency fault_drop_bursts fault_battery_out
+  fault_robot_removed fault_occlusion fault_wheel_slip fault_latency_spikes)
 # Vision-mode scenarios need the camera.
 if(SB_WITH_OSMESA)
   list(APPEND SB_SCENARIOS_BOTH
     vision_static_shot vision_heavy_noise vision_dropped_frames vision_tilted_camera
-    vision_drop_bursts)
+    vision_drop_bursts vision_occlusion vision_light_step vision_camera_bump vision_color_drift)
 endif()
 set(SB_SCENARIOS_ONE kickoff free_ball robots_colliding head_on_goto)
 foreach(name ${SB_SCENARIOS_BOTH})
@@ -52,3 +53,6 @@ if(SB_WITH_OSMESA)
   sb_add_test(match_pattern_test SOURCES pattern_test.cc
     LIBS sb::match sb::io sb::camera sb::vision LABELS "match;vision")
 endif()
+
+# Injected faults against independent truth (vision cases only with the camera).
+sb_add_test(match_faults_test SOURCES faults_test.cc LIBS sb::match sb::io LABELS match)

@@ -1,0 +1,16 @@
+# Fault injection: the attacker is taken off the pitch 0.2 s into a rolling-ball
+# intercept (the set-up of rolling_intercept, which scores). It is gone from the
+# pitch and from the vision from then on, and nobody scores.
+description: attacker removed at 0.2 s, the ball rolls on and nobody scores
+seed: 14
+duration_s: 6
+referee: {two_halves: false}
+ball: {pos: [0.25, -0.40], vel: [0.0, 0.50]}
+robots:
+  - {robot: yellow1, pose: [-0.30, 0.0, 0]}
+faults:
+  remove_s: {yellow1: 0.2}
+expect:
+  removed_robots_gone: true
+  wheel_commands_within_limits: true
+  no_goal: true

@@ -1,0 +1,20 @@
+# Fault injection, vision mode: a grey card held over the pitch (a rectangle in
+# world coordinates, 2 ball radii up) for the first 1.4 s; the rolling ball passes
+# under it. While the whole ball is under the card the vision finds no ball and
+# the predictor coasts; the vision finds it again within 4 frames of it coming
+# out (measured: 3), and the attacker still scores.
+description: vision mode, the rolling ball passes under a card, the predictor coasts
+seed: 27
+mode: vision
+duration_s: 10
+referee: {two_halves: false}
+faults:
+  occlusions: [{at_s: 0.0, frames: 40, rect_m: [0.12, -0.33, 0.38, -0.12]}]
+ball: {pos: [0.25, -0.40], vel: [0.0, 0.50]}
+robots:
+  - {robot: yellow1, pose: [-0.30, 0.0, 0]}
+expect:
+  coasts_while_occluded: true
+  reacquire_within_frames: 4
+  wheel_commands_within_limits: true
+  goal_within_s: 9
