@@ -4,10 +4,11 @@
 #
 #   tools/bootstrap.sh match [soccerbench match options]   default match, pictures in out/
 #   tools/bootstrap.sh test                                  whole test suite (what CI runs;
-#                                                            with CI=true also the nogl build;
-#                                                            with SB_HARDEN=1 also the suite
-#                                                            under ASan + UBSan and 20 s of
-#                                                            each fuzz target)
+#                                                            with CI=true also the suite
+#                                                            without the camera under ASan +
+#                                                            UBSan and 10 s of each fuzz
+#                                                            target; SB_HARDEN=1 does that
+#                                                            and the whole suite under ASan)
 #   tools/bootstrap.sh build                                 install + build only
 set -euo pipefail
 
@@ -54,6 +55,19 @@ build() {
   cmake --build "build/$preset" -j"$jobs" ${1:+--target "$1"} >&2
 }
 
+# harden PRESET [ctest args]: configure once, build, and run the suite with every
+# sanitizer report fatal; leaks inside third-party libraries are suppressed by name
+# (tools/lsan.supp).
+harden() {
+  local p="$1"
+  shift
+  [ -f "build/$p/CMakeCache.txt" ] || cmake --preset "$p" >&2
+  cmake --build "build/$p" -j"$jobs" >&2
+  ASAN_OPTIONS=abort_on_error=1:detect_leaks=1 LSAN_OPTIONS=suppressions="$root/tools/lsan.supp" \
+    UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    ctest --test-dir "build/$p" -j"$jobs" --output-on-failure --timeout 1800 "$@"
+}
+
 case "$what" in
   build)
     build
@@ -78,25 +92,18 @@ case "$what" in
   test)
     build
     ctest --test-dir "build/$preset" -j"$jobs" --output-on-failure --timeout 600 "$@"
-    # CI also builds and tests without the camera (truth mode only): the nogl preset.
-    if [ "${CI:-}" = "true" ]; then
-      [ -f build/nogl/CMakeCache.txt ] || cmake --preset nogl >&2
-      cmake --build build/nogl -j"$jobs" >&2
-      ctest --test-dir build/nogl -j"$jobs" --output-on-failure --timeout 600 "$@"
-    fi
-    # Opt-in (SB_HARDEN=1) until its cost on a clean 2-core machine is measured and
-    # the whole suite has passed under it: docs/RELIABILITY.md.
-    if [ "${SB_HARDEN:-}" = "1" ]; then
-      # The whole suite again under ASan + UBSan: any report fails its test (no recovery).
-      [ -f build/asan/CMakeCache.txt ] || cmake --preset asan >&2
-      cmake --build build/asan -j"$jobs" >&2
-      ASAN_OPTIONS=abort_on_error=1:detect_leaks=1 LSAN_OPTIONS=suppressions="$root/tools/lsan.supp" \
-        UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-        ctest --test-dir build/asan -j"$jobs" --output-on-failure --timeout 1800 "$@"
-      # libFuzzer (clang): every target for 20 s from its seed corpus.
+    # CI also builds and tests without the camera (truth mode only) under ASan + UBSan
+    # (the nogl-asan preset: any report fails its test, no recovery), then fuzzes every
+    # input reader for a bounded time with libFuzzer (clang).
+    if [ "${CI:-}" = "true" ] || [ "${SB_HARDEN:-}" = "1" ]; then
+      harden nogl-asan "$@"
       [ -f build/fuzz/CMakeCache.txt ] || cmake --preset fuzz >&2
       cmake --build build/fuzz -j"$jobs" --target fuzz_all >&2
-      tools/fuzz.sh build/fuzz 20
+      tools/fuzz.sh build/fuzz "${SB_FUZZ_SECONDS:-10}"
+    fi
+    # SB_HARDEN=1 also runs the whole suite, camera included, under ASan + UBSan.
+    if [ "${SB_HARDEN:-}" = "1" ]; then
+      harden asan "$@"
     fi
     ;;
   *)
