@@ -27,6 +27,30 @@ namespace {
 
 using internal::CameraGeometry;
 
+/// Whether the segment (lx, ly) -> (fx, fy) (a ray from a robot's top plane down to the
+/// floor, robot frame) enters the square |x|, |y| <= half through a side: then q_in is
+/// where along it (in [0, 1]) and axis the side's axis (0: x, 1: y). Shared by the
+/// reference cast and the fast one, so both take the same arithmetic.
+inline bool SideEntry(double lx, double ly, double fx, double fy, double half, double* q_in,
+                      int* axis) {
+  double q_out = 1.0;
+  const double p0[2] = {lx, ly}, dp[2] = {fx - lx, fy - ly};
+  for (int a = 0; a < 2; ++a) {
+    if (dp[a] == 0.0) {
+      if (std::abs(p0[a]) > half) return false;
+      continue;
+    }
+    double q0 = (-half - p0[a]) / dp[a], q1 = (half - p0[a]) / dp[a];
+    if (q0 > q1) std::swap(q0, q1);
+    if (q0 > *q_in) {
+      *q_in = q0;
+      *axis = a;
+    }
+    q_out = std::min(q_out, q1);
+  }
+  return *axis >= 0 && *q_in <= q_out;
+}
+
 constexpr std::uint64_t kImperfectionStream = 0xCA3E'7A00ull;  // Derive() stream of the camera
 constexpr double kSmearPxPerSample = 1.0;  // motion blur: one time sample per pixel moved
 constexpr int kGroup = 4;  // corners on a row whose ray segments one box bounds (fast cast)
@@ -367,24 +391,9 @@ void Renderer::Impl::Shade(const BodySample& s, int kind, const double o[3], con
       (ly > half && fy > half)) {
     return;
   }
-  // Segment top -> floor against the square |x|, |y| <= half (parameter q in [0, 1]).
-  double q_in = 0.0, q_out = 1.0;
+  double q_in = 0.0;
   int axis = -1;
-  const double p0[2] = {lx, ly}, dp[2] = {fx - lx, fy - ly};
-  for (int a = 0; a < 2; ++a) {
-    if (dp[a] == 0.0) {
-      if (std::abs(p0[a]) > half) return;
-      continue;
-    }
-    double q0 = (-half - p0[a]) / dp[a], q1 = (half - p0[a]) / dp[a];
-    if (q0 > q1) std::swap(q0, q1);
-    if (q0 > q_in) {
-      q_in = q0;
-      axis = a;
-    }
-    q_out = std::min(q_out, q1);
-  }
-  if (axis < 0 || q_in > q_out) return;
+  if (!SideEntry(lx, ly, fx, fy, half, &q_in, &axis)) return;
   const double t = rp.t_top + q_in * (rp.t_floor - rp.t_top);
   if (t >= *best_t) return;
   *best_t = t;
@@ -659,24 +668,9 @@ void Renderer::Impl::CastBox(const BodySample& s, int kind, const float* rays, i
         (ly > half && fy > half)) {
       continue;
     }
-    double q_in = 0.0, q_out = 1.0;
+    double q_in = 0.0;
     int axis = -1;
-    bool miss = false;
-    const double p0[2] = {lx, ly}, dp[2] = {fx - lx, fy - ly};
-    for (int a = 0; a < 2; ++a) {
-      if (dp[a] == 0.0) {
-        if (std::abs(p0[a]) > half) miss = true;
-        continue;
-      }
-      double q0 = (-half - p0[a]) / dp[a], q1 = (half - p0[a]) / dp[a];
-      if (q0 > q1) std::swap(q0, q1);
-      if (q0 > q_in) {
-        q_in = q0;
-        axis = a;
-      }
-      q_out = std::min(q_out, q1);
-    }
-    if (miss || axis < 0 || q_in > q_out) continue;
+    if (!SideEntry(lx, ly, fx, fy, half, &q_in, &axis)) continue;
     const double t = t_top[i] + q_in * (t_floor - t_top[i]);
     if (t >= best[i]) continue;
     best[i] = t;
