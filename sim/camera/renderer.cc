@@ -27,12 +27,32 @@ namespace {
 
 using internal::CameraGeometry;
 
-/// Whether the segment (lx, ly) -> (fx, fy) (a ray from a robot's top plane down to the
-/// floor, robot frame) enters the square |x|, |y| <= half through a side: then q_in is
-/// where along it (in [0, 1]) and axis the side's axis (0: x, 1: y). Shared by the
-/// reference cast and the fast one, so both take the same arithmetic.
-inline bool SideEntry(double lx, double ly, double fx, double fy, double half, double* q_in,
-                      int* axis) {
+constexpr std::uint64_t kImperfectionStream = 0xCA3E'7A00ull;  // Derive() stream of the camera
+constexpr double kSmearPxPerSample = 1.0;  // motion blur: one time sample per pixel moved
+constexpr int kGroup = 4;  // corners on a row whose ray segments one box bounds (fast cast)
+
+/// A body at one time sample, in a form ready for ray tests.
+struct BodySample {
+  bool sphere = false;
+  double x = 0, y = 0, z = 0;  ///< centre (sphere) or footprint centre (box)
+  double c = 1, s = 0;         ///< cos / sin of the box heading
+};
+
+/// Whether a ray that crosses the robot-top plane at (lx, ly) (robot frame) and the
+/// floor at (floor_x, floor_y) (world) enters the robot's square |x|, |y| <= half
+/// through a side: then q_in is where along the top -> floor segment (in [0, 1]) and
+/// axis the side's axis (0: x, 1: y). Shared by the reference cast and the fast one, so
+/// both take the same arithmetic.
+inline bool SideHit(const BodySample& s, double lx, double ly, double floor_x, double floor_y,
+                    double half, double* q_in, int* axis) {
+  const double bx = floor_x - s.x, by = floor_y - s.y;
+  const double fx = s.c * bx + s.s * by, fy = -s.s * bx + s.c * by;
+  if ((lx < -half && fx < -half) || (lx > half && fx > half) || (ly < -half && fy < -half) ||
+      (ly > half && fy > half)) {
+    return false;
+  }
+  *q_in = 0.0;
+  *axis = -1;
   double q_out = 1.0;
   const double p0[2] = {lx, ly}, dp[2] = {fx - lx, fy - ly};
   for (int a = 0; a < 2; ++a) {
@@ -50,17 +70,6 @@ inline bool SideEntry(double lx, double ly, double fx, double fy, double half, d
   }
   return *axis >= 0 && *q_in <= q_out;
 }
-
-constexpr std::uint64_t kImperfectionStream = 0xCA3E'7A00ull;  // Derive() stream of the camera
-constexpr double kSmearPxPerSample = 1.0;  // motion blur: one time sample per pixel moved
-constexpr int kGroup = 4;  // corners on a row whose ray segments one box bounds (fast cast)
-
-/// A body at one time sample, in a form ready for ray tests.
-struct BodySample {
-  bool sphere = false;
-  double x = 0, y = 0, z = 0;  ///< centre (sphere) or footprint centre (box)
-  double c = 1, s = 0;         ///< cos / sin of the box heading
-};
 
 /// Where one ray crosses the robot-top plane and the floor (shared by all boxes).
 struct RayPlanes {
@@ -385,15 +394,9 @@ void Renderer::Impl::Shade(const BodySample& s, int kind, const double o[3], con
     *color = top_color;
     return;
   }
-  const double bx = rp.floor_x - s.x, by = rp.floor_y - s.y;
-  const double fx = s.c * bx + s.s * by, fy = -s.s * bx + s.c * by;
-  if ((lx < -half && fx < -half) || (lx > half && fx > half) || (ly < -half && fy < -half) ||
-      (ly > half && fy > half)) {
-    return;
-  }
   double q_in = 0.0;
   int axis = -1;
-  if (!SideEntry(lx, ly, fx, fy, half, &q_in, &axis)) return;
+  if (!SideHit(s, lx, ly, rp.floor_x, rp.floor_y, half, &q_in, &axis)) return;
   const double t = rp.t_top + q_in * (rp.t_floor - rp.t_top);
   if (t >= *best_t) return;
   *best_t = t;
@@ -662,15 +665,9 @@ void Renderer::Impl::CastBox(const BodySample& s, int kind, const float* rays, i
     }
     const double t_floor = -o[2] * inv_dz[i];
     const double floor_x = o[0] + t_floor * rays[3 * i], floor_y = o[1] + t_floor * rays[3 * i + 1];
-    const double bx = floor_x - s.x, by = floor_y - s.y;
-    const double fx = s.c * bx + s.s * by, fy = -s.s * bx + s.c * by;
-    if ((lx < -half && fx < -half) || (lx > half && fx > half) || (ly < -half && fy < -half) ||
-        (ly > half && fy > half)) {
-      continue;
-    }
     double q_in = 0.0;
     int axis = -1;
-    if (!SideEntry(lx, ly, fx, fy, half, &q_in, &axis)) continue;
+    if (!SideHit(s, lx, ly, floor_x, floor_y, half, &q_in, &axis)) continue;
     const double t = t_top[i] + q_in * (t_floor - t_top[i]);
     if (t >= best[i]) continue;
     best[i] = t;
