@@ -30,7 +30,7 @@ std::string Errno(const char* what) { return std::string(what) + ": " + std::str
 /// is still running when an error leaves early.
 class Child {
  public:
-  Child(const std::string& program) : program_(program) {
+  explicit Child(const std::string& program) : program_(program) {
     int sv[2];
     if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sv) != 0) {
       throw std::runtime_error(Errno("camera: socketpair for the scene rasteriser"));

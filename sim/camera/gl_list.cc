@@ -46,7 +46,7 @@ class Reader {
 
 std::string EncodeJob(const Job& job) {
   std::string out(kJobMagic, 8);
-  out.reserve(8 + 8 + 8 * 32 + 16 + 8 + job.calls.size() * 25);
+  out.reserve(kJobHeaderBytes + job.calls.size() * kCallBytes);
   Put(&out, static_cast<std::int32_t>(job.width));
   Put(&out, static_cast<std::int32_t>(job.height));
   for (double v : job.projection) Put(&out, v);
@@ -81,9 +81,9 @@ Job DecodeJob(std::string_view bytes) {
     throw std::invalid_argument("gl job: " + std::to_string(n) + " calls, over the limit " +
                                 std::to_string(kMaxCalls));
   }
-  if (r.left() != n * 25) {
+  if (r.left() != n * kCallBytes) {
     throw std::invalid_argument("gl job: " + std::to_string(r.left()) + " bytes of calls for " +
-                                std::to_string(n) + " calls (" + std::to_string(n * 25) +
+                                std::to_string(n) + " calls (" + std::to_string(n * kCallBytes) +
                                 " expected)");
   }
   job.calls.reserve(n);

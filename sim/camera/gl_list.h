@@ -55,6 +55,12 @@ struct Job {
 /// before anything is allocated).
 constexpr int kMaxSide = 16384;
 constexpr std::size_t kMaxCalls = 1u << 20;
+/// Bytes of one encoded call (op byte, three doubles) and of the fixed part of a job
+/// (magic, size, two matrices, clear colour, call count).
+constexpr std::size_t kCallBytes = 1 + 3 * sizeof(double);
+constexpr std::size_t kJobHeaderBytes = 8 + 2 * 4 + 32 * sizeof(double) + 4 * sizeof(float) + 8;
+/// The largest job the child reads.
+constexpr std::size_t kMaxJobBytes = kJobHeaderBytes + kMaxCalls * kCallBytes;
 
 /// Job -> bytes (native byte order: both ends are this build on this machine).
 std::string EncodeJob(const Job& job);

@@ -36,7 +36,7 @@ std::string ReadAll(int fd) {
       throw std::runtime_error(std::string("reading the job: ") + std::strerror(errno));
     }
     in.append(buf, static_cast<std::size_t>(n));
-    if (in.size() > 64u * sb::camera::gl::kMaxCalls) throw std::runtime_error("job too large");
+    if (in.size() > sb::camera::gl::kMaxJobBytes) throw std::runtime_error("job too large");
   }
 }
 

@@ -80,7 +80,7 @@ TEST(GlList, MalformedJobsAreRefusedByName) {
   std::memcpy(wide.data() + 8, &side, 4);
   ExpectRefused(wide, "outside 1..16384");
   std::string op = good;
-  op[good.size() - 25] = 9;  // the last call's op
+  op[good.size() - gl::kCallBytes] = 9;  // the last call's op
   ExpectRefused(op, "unknown op 9");
   gl::Job nan = SmallJob();
   nan.Vertex(std::nan(""), 0, 0);
