@@ -27,7 +27,12 @@ endif()
 if(SB_WERROR)
   add_compile_options(-Werror)
 endif()
+# The sanitizer build type: -O1 compiles in about half the time of -O3 under ASan
+# and keeps stacks readable; -g1 gives file:line in reports without full debug
+# info; NDEBUG is off and libstdc++ checks every operator[] and front()/back().
+set(CMAKE_CXX_FLAGS_SANITIZE "-O1 -g1" CACHE STRING "Flags of the Sanitize build type")
 if(SB_SANITIZE)
+  add_compile_definitions(_GLIBCXX_ASSERTIONS)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <ostream>
 #include <iterator>
 #include <string>
 #include <vector>
@@ -12,6 +13,10 @@
 #include "tests/fuzz/targets.h"
 
 namespace sb::fuzz {
+
+// Names the target in test listings instead of its bytes (which hold addresses).
+void PrintTo(const Target& t, std::ostream* os) { *os << t.name; }
+
 namespace {
 
 std::vector<std::filesystem::path> Inputs(const std::string& target) {
