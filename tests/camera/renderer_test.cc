@@ -6,7 +6,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <vector>
+
+#include <opencv2/core.hpp>
 
 #include "common/angle.h"
 #include "tests/camera/test_util.h"
@@ -266,6 +270,39 @@ TEST(Renderer, WindowedPixelsAreTheFullRendersAndBodiesAreWhole) {
   EXPECT_TRUE(part.valid.Covers(static_cast<int>(robot.x) + 12, static_cast<int>(robot.y) + 12));
   const cv::Point2d other = r.Project({0.45, -0.35, 0.075});
   EXPECT_FALSE(part.valid.Covers(static_cast<int>(other.x), static_cast<int>(other.y)));
+}
+
+// The renderer writes into the last frame's buffer once its caller has let go of
+// it, and never into a frame somebody still holds. The 0.9 MB block taken between
+// the renders would get the freed buffer back from malloc if the renderer had let
+// it go too, so the first check fails without the reuse.
+TEST(Renderer, ALetGoFrameBufferIsReusedAndAKeptOneIsNeverOverwritten) {
+  CameraConfig c;  // default imperfections: noise, flicker, blur
+  Renderer r(c, 5);
+  Renderer fresh(c, 5);
+  WorldState s1 = BallOnly(0.1, 0.05), s2 = BallOnly(-0.3, 0.2);
+  s1.tick = 40;
+  s2.tick = 41;
+  s2.robots[0].active = true;
+  s2.robots[0].pose = {0.2, -0.1, 0.4};
+  const std::uint8_t* first = nullptr;
+  {
+    const Frame f = r.Render(s1);
+    first = f.bgr.data;
+  }
+  const cv::Mat blocker(480, 640, CV_8UC3, cv::Scalar(1, 2, 3));
+  {
+    const Frame f = r.Render(s2);
+    EXPECT_EQ(f.bgr.data, first);
+    EXPECT_EQ(cv::norm(f.bgr, fresh.Render(s2).bgr, cv::NORM_INF), 0.0);
+  }
+  const Frame kept = r.Render(s1);
+  const cv::Mat copy = kept.bgr.clone();
+  const std::vector<cv::Rect> windows = {cv::Rect(300, 200, 40, 40)};
+  const Frame next = r.RenderWindows(s2, windows);
+  EXPECT_NE(next.bgr.data, kept.bgr.data);
+  EXPECT_EQ(cv::norm(kept.bgr, copy, cv::NORM_INF), 0.0);
+  EXPECT_EQ(cv::norm(kept.bgr, fresh.Render(s1).bgr, cv::NORM_INF), 0.0);
 }
 
 }  // namespace
