@@ -3,6 +3,7 @@
 // fresh temporary folder per test and captures its exit code and output.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -17,8 +18,10 @@ class CliFixture : public ::testing::Test {
  protected:
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    // The pid too: two suites of the same tests (two build trees) may run at once.
     dir_ = std::filesystem::temp_directory_path() /
-           (std::string("sb_cli_") + info->test_suite_name() + "_" + info->name());
+           (std::string("sb_cli_") + info->test_suite_name() + "_" + info->name() + "_" +
+            std::to_string(::getpid()));
     std::filesystem::remove_all(dir_);
     std::filesystem::create_directories(dir_);
   }

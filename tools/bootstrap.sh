@@ -4,11 +4,13 @@
 #
 #   tools/bootstrap.sh match [soccerbench match options]   default match, pictures in out/
 #   tools/bootstrap.sh test                                  whole test suite (what CI runs;
-#                                                            with CI=true also the suite
-#                                                            without the camera under ASan +
-#                                                            UBSan and 10 s of each fuzz
-#                                                            target; SB_HARDEN=1 does that
-#                                                            and the whole suite under ASan)
+#                                                            with CI=true also, under ASan +
+#                                                            UBSan, the suite without the
+#                                                            camera and the camera's tests,
+#                                                            and 10 s of each fuzz target;
+#                                                            SB_HARDEN=1: the whole suite
+#                                                            under ASan instead of the
+#                                                            camera's tests)
 #   tools/bootstrap.sh build                                 install + build only
 set -euo pipefail
 
@@ -55,15 +57,23 @@ build() {
   cmake --build "build/$preset" -j"$jobs" ${1:+--target "$1"} >&2
 }
 
-# harden PRESET [ctest args]: configure once, build, and run the suite with every
-# sanitizer report fatal; leaks inside third-party libraries are suppressed by name
+# harden PRESET TARGETS [ctest args]: configure once, build TARGETS ("all", or a
+# list), and run the suite (or the tests the ctest args pick) with every sanitizer
+# report fatal; leaks inside third-party libraries are suppressed by name
 # (tools/lsan.supp).
 harden() {
-  local p="$1"
-  shift
+  local p="$1" targets="$2"
+  shift 2
   [ -f "build/$p/CMakeCache.txt" ] || cmake --preset "$p" >&2
-  cmake --build "build/$p" -j"$jobs" >&2
-  ASAN_OPTIONS=abort_on_error=1:detect_leaks=1 LSAN_OPTIONS=suppressions="$root/tools/lsan.supp" \
+  if [ "$targets" = all ]; then
+    cmake --build "build/$p" -j"$jobs" >&2
+  else
+    # shellcheck disable=SC2086 # a list of target names
+    cmake --build "build/$p" -j"$jobs" --target $targets >&2
+  fi
+  mkdir -p "build/$p/tmp"
+  TMPDIR="$root/build/$p/tmp" ASAN_OPTIONS=abort_on_error=1:detect_leaks=1 \
+    LSAN_OPTIONS=suppressions="$root/tools/lsan.supp" \
     UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     ctest --test-dir "build/$p" -j"$jobs" --output-on-failure --timeout 1800 "$@"
 }
@@ -91,19 +101,30 @@ case "$what" in
     ;;
   test)
     build
-    ctest --test-dir "build/$preset" -j"$jobs" --output-on-failure --timeout 600 "$@"
-    # CI also builds and tests without the camera (truth mode only) under ASan + UBSan
-    # (the nogl-asan preset: any report fails its test, no recovery), then fuzzes every
-    # input reader for a bounded time with libFuzzer (clang).
+    # Each build tree's tests keep their files in its own tmp/, so two suites
+    # running at once (two presets, two checkouts) never share a scratch folder.
+    mkdir -p "build/$preset/tmp"
+    TMPDIR="$root/build/$preset/tmp" \
+      ctest --test-dir "build/$preset" -j"$jobs" --output-on-failure --timeout 600 "$@"
+    # CI also runs, under ASan + UBSan (any report fails its test, no recovery):
+    # - the whole suite without the camera (the nogl-asan preset: truth mode, every
+    #   loader, the CLI, bench, net);
+    # - the camera's and the vision's tests on rendered frames (label "camera" of
+    #   the asan preset: renderer, body cast, scene child, vision against the
+    #   renderer's truth), built alone;
+    # then fuzzes every input reader for a bounded time with libFuzzer (clang).
     if [ "${CI:-}" = "true" ] || [ "${SB_HARDEN:-}" = "1" ]; then
-      harden nogl-asan "$@"
+      harden nogl-asan all "$@"
+      if [ "${SB_HARDEN:-}" != "1" ]; then
+        harden asan "camera_test vision_render_test" -L camera "$@"
+      fi
       [ -f build/fuzz/CMakeCache.txt ] || cmake --preset fuzz >&2
       cmake --build build/fuzz -j"$jobs" --target fuzz_all >&2
       tools/fuzz.sh build/fuzz "${SB_FUZZ_SECONDS:-10}"
     fi
-    # SB_HARDEN=1 also runs the whole suite, camera included, under ASan + UBSan.
+    # SB_HARDEN=1 runs the whole suite, camera included, under ASan + UBSan.
     if [ "${SB_HARDEN:-}" = "1" ]; then
-      harden asan "$@"
+      harden asan all "$@"
     fi
     ;;
   *)

@@ -12,7 +12,7 @@ if(SB_WITH_OSMESA)
   sb_add_test(vision_render_test
     SOURCES render_truth_test.cc
     LIBS sb::vision sb::camera sb::sim
-    LABELS vision)
+    LABELS "vision;camera")
 endif()
 
 # The CLI end to end (needs the whole soccerbench binary).
