@@ -72,7 +72,7 @@ harden() {
     cmake --build "build/$p" -j"$jobs" --target $targets >&2
   fi
   mkdir -p "build/$p/tmp"
-  TMPDIR="$root/build/$p/tmp" ASAN_OPTIONS=abort_on_error=1:detect_leaks=1 \
+  TMPDIR="$root/build/$p/tmp" SOCCERBENCH_CACHE_DIR="$root/build/$p/cache" ASAN_OPTIONS=abort_on_error=1:detect_leaks=1 \
     LSAN_OPTIONS=suppressions="$root/tools/lsan.supp" \
     UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     ctest --test-dir "build/$p" -j"$jobs" --output-on-failure --timeout 1800 "$@"
@@ -101,10 +101,11 @@ case "$what" in
     ;;
   test)
     build
-    # Each build tree's tests keep their files in its own tmp/, so two suites
+    # Each build tree's tests keep their files in its own tmp/ (and the scene cache in
+    # its own cache/, not in $HOME), so two suites
     # running at once (two presets, two checkouts) never share a scratch folder.
     mkdir -p "build/$preset/tmp"
-    TMPDIR="$root/build/$preset/tmp" \
+    TMPDIR="$root/build/$preset/tmp" SOCCERBENCH_CACHE_DIR="$root/build/$preset/cache" \
       ctest --test-dir "build/$preset" -j"$jobs" --output-on-failure --timeout 600 "$@"
     # CI also runs, under ASan + UBSan (any report fails its test, no recovery):
     # - the whole suite without the camera (the nogl-asan preset: truth mode, every

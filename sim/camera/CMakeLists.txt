@@ -24,6 +24,7 @@ if(SB_WITH_OSMESA)
   add_library(sb_camera
     gl_client.cc
     renderer.cc
+    scene_cache.cc
     static_scene.cc
   )
   add_library(sb::camera ALIAS sb_camera)

@@ -11,8 +11,12 @@
 #include <climits>
 #include <cstdlib>
 #include <cstring>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
+
+#include "sim/camera/scene_cache.h"
 
 extern char** environ;
 
@@ -112,6 +116,8 @@ class Child {
     return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + (WIFSIGNALED(st) ? WTERMSIG(st) : 0);
   }
 
+  pid_t pid() const { return pid_; }
+
   [[noreturn]] void Fail(const std::string& why) {
     throw std::runtime_error("camera: scene rasteriser " + program_ + ": " + why);
   }
@@ -148,8 +154,14 @@ std::string SceneHelperPath() {
 }
 
 cv::Mat RasteriseInChild(const gl::Job& job) {
-  Child child(SceneHelperPath());
-  child.Send(gl::EncodeJob(job));
+  const std::string helper = SceneHelperPath();
+  const std::string job_bytes = gl::EncodeJob(job);
+  const std::optional<std::string> cache = SceneCacheDir();
+  if (cache) {
+    if (auto hit = LoadScene(*cache, job_bytes, helper, job.width, job.height)) return *hit;
+  }
+  Child child(helper);
+  child.Send(job_bytes);
   std::string header(gl::kReplyHeaderBytes, '\0');
   if (!child.Receive(header.data(), header.size())) {
     const int st = child.Wait();
@@ -168,6 +180,8 @@ cv::Mat RasteriseInChild(const gl::Job& job) {
     child.Wait();
     child.Fail(msg);
   }
+  // Everything the child has mapped once it answers: what the cache entry depends on.
+  const std::vector<FileId> deps = cache ? MappedFiles(child.pid()) : std::vector<FileId>{};
   cv::Mat rgba(job.height, job.width, CV_8UC4);
   const std::size_t expected = rgba.total() * rgba.elemSize();
   if (bytes != expected) {
@@ -179,6 +193,8 @@ cv::Mat RasteriseInChild(const gl::Job& job) {
   if (const int st = child.Wait(); st != 0) {
     child.Fail("exited with status " + std::to_string(st) + " after answering");
   }
+  // A cache that cannot be written is simply not used.
+  if (cache) StoreScene(*cache, job_bytes, helper, deps, rgba);
   return rgba;
 }
 
