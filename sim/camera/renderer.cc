@@ -559,14 +559,23 @@ void Renderer::Impl::Composite(const cv::Rect& roi, const cv::Vec4f* acc, const 
                                 _mm_mul_ps(_mm_set1_ps(miss), b)),
                      _mm_set1_ps(0.5f));
       const __m128 cl = _mm_min_ps(_mm_max_ps(val, _mm_setzero_ps()), _mm_set1_ps(255.0f));
-      alignas(16) std::int32_t q[4];
-      _mm_store_si128(reinterpret_cast<__m128i*>(q), _mm_cvttps_epi32(cl));
+      __m128i q = _mm_cvttps_epi32(cl);  // 0..255 per lane
       if (finish.on) {
+        // Finish::Byte in 32-bit lanes: p * gq < 2^16, so the 16-bit product is
+        // exact; the two saturating packs clamp to 0..255 as Byte does.
         const size_t i = (static_cast<size_t>(v) * w + u) * 3;
-        for (int c = 0; c < 3; ++c) dst[u][c] = finish.Byte(static_cast<std::uint8_t>(q[c]), i + c);
-      } else {
-        for (int c = 0; c < 3; ++c) dst[u][c] = static_cast<std::uint8_t>(q[c]);
+        const __m128i sc = _mm_srli_epi32(
+            _mm_add_epi32(_mm_mullo_epi16(q, _mm_set1_epi32(finish.gq16)), _mm_set1_epi32(64)), 7);
+        const __m128i nz = finish.nz
+                               ? _mm_setr_epi32(finish.nz[i], finish.nz[i + 1], finish.nz[i + 2], 0)
+                               : _mm_setzero_si128();
+        q = _mm_add_epi32(sc, nz);
       }
+      const __m128i p16 = _mm_packs_epi32(q, q);
+      const auto px = static_cast<std::uint32_t>(_mm_cvtsi128_si32(_mm_packus_epi16(p16, p16)));
+      dst[u][0] = static_cast<std::uint8_t>(px);
+      dst[u][1] = static_cast<std::uint8_t>(px >> 8);
+      dst[u][2] = static_cast<std::uint8_t>(px >> 16);
 #else
       const cv::Vec4f s = a0[x] + a0[x + 1] + a1[x] + a1[x + 1];
       if (s[3] == 0.0f) continue;
@@ -781,6 +790,8 @@ void Renderer::Impl::DrawRoi(const cv::Rect& roi, const std::vector<const Body*>
     if (j == roi.height) break;  // corner row below the last pixel row
     prefetch(sc->background.ptr<cv::Vec3b>(v) + roi.x, n * 3);
     if (!sc->gain.empty()) prefetch(sc->gain.ptr<float>(v) + roi.x, n * 4);
+    if (finish.nz)
+      prefetch(finish.nz + (static_cast<size_t>(v) * sc->geom.width + roi.x) * 3, n * 3);
   }
   const double o[3] = {sc->geom.c.x, sc->geom.c.y, sc->geom.c.z};
   std::array<int, kNumRobots + 1> lo{}, hi{};
