@@ -5,8 +5,8 @@
 
 #include <filesystem>
 #include <fstream>
-#include <ostream>
 #include <iterator>
+#include <ostream>
 #include <string>
 #include <vector>
 
