@@ -15,6 +15,6 @@ add_library(sb_io
 )
 add_library(sb::io ALIAS sb_io)
 target_link_libraries(sb_io PUBLIC sb::match sb::vision yaml-cpp nlohmann_json::nlohmann_json
-  OpenCV::core OpenCV::imgcodecs)
+  OpenCV::core PRIVATE sb::codec)
 target_compile_definitions(sb_io PRIVATE SB_VERSION="${PROJECT_VERSION}")
 target_link_libraries(sb_io PUBLIC sb::camera_config)

@@ -8,8 +8,7 @@
 #include <fstream>
 #include <optional>
 
-#include <opencv2/imgcodecs.hpp>
-
+#include "codec/codec.h"
 #include "io/image_header.h"
 
 namespace sb::io {
@@ -65,7 +64,7 @@ void CheckOutputPath(const std::string& option, const std::string& path,
       throw ConfigError(what + "is also an input (" + in + "); refusing to overwrite it");
     }
   }
-  if (image && !cv::haveImageWriter(path)) {
+  if (image && !codec::HaveImageWriter(path)) {
     throw ConfigError(what + "no image writer for this extension (use .png or .jpg)");
   }
 }
@@ -136,10 +135,10 @@ void WriteImage(const std::string& path, const cv::Mat& img) {
   const std::string tmp = TempPathFor(path);
   bool ok = false;
   try {
-    ok = cv::imwrite(tmp, img);
-  } catch (const cv::Exception& e) {
+    ok = codec::WriteImage(tmp, img);
+  } catch (const codec::Error& e) {
     std::remove(tmp.c_str());
-    throw ConfigError(path + ": cannot write image: " + e.what());
+    throw ConfigError(path + ": cannot write image: " + e.reason());
   }
   if (!ok) {
     std::remove(tmp.c_str());
@@ -194,15 +193,14 @@ cv::Mat DecodeCameraImage(const std::string& bytes, const std::string& path, cv:
     throw ConfigError(path + ": image is " + declared + ", calibration is " +
                       std::to_string(expected.width) + "x" + std::to_string(expected.height));
   }
-  const cv::Mat raw(1, static_cast<int>(bytes.size()), CV_8U, const_cast<char*>(bytes.data()));
   cv::Mat img;
   try {
     // libpng and libjpeg print their own complaints on stderr; ours is the one line.
     std::optional<QuietStderr> silence;
     if (quiet) silence.emplace();
-    img = cv::imdecode(raw, cv::IMREAD_UNCHANGED);
-  } catch (const cv::Exception& e) {
-    throw ConfigError(path + ": cannot decode image: " + e.err);
+    img = codec::DecodeImage(bytes, path);
+  } catch (const codec::Error& e) {
+    throw ConfigError(path + ": cannot decode image: " + e.reason());
   }
   if (img.empty()) throw ConfigError(path + ": not a readable PNG/JPEG image");
   const auto describe = [&] { return std::to_string(img.cols) + "x" + std::to_string(img.rows); };

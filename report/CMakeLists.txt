@@ -8,4 +8,4 @@ add_library(sb_report
 )
 add_library(sb::report ALIAS sb_report)
 target_link_libraries(sb_report PUBLIC sb::match sb::io OpenCV::core OpenCV::imgproc
-  OpenCV::videoio)
+  sb::codec)

@@ -30,18 +30,18 @@ VideoRecorder::VideoRecorder(const std::string& path, cv::Size camera_size,
   const std::string ext = std::filesystem::path(path).extension().string();
   int fourcc = 0;
   if (ext == ".avi") {
-    fourcc = cv::VideoWriter::fourcc('M', 'J', 'P', 'G');
+    fourcc = codec::Fourcc('M', 'J', 'P', 'G');
   } else if (ext == ".mp4") {
-    fourcc = cv::VideoWriter::fourcc('m', 'p', '4', 'v');
+    fourcc = codec::Fourcc('m', 'p', '4', 'v');
   } else {
     throw io::ConfigError(path + ": --record needs a .avi or .mp4 file name");
   }
   try {
-    writer_.open(tmp_, fourcc, fps, size_, true);
-  } catch (const cv::Exception& e) {
-    throw io::ConfigError(path + ": cannot open the video writer: " + e.what());
+    writer_.Open(tmp_, fourcc, fps, size_, true);
+  } catch (const codec::Error& e) {
+    throw io::ConfigError(path + ": cannot open the video writer: " + e.reason());
   }
-  if (!writer_.isOpened()) {
+  if (!writer_.IsOpened()) {
     std::remove(tmp_.c_str());
     throw io::ConfigError(path + ": this OpenCV build cannot write " + ext +
                           (ext == ".mp4" ? " (no mp4v encoder in the videoio backend; use .avi)"
@@ -51,7 +51,7 @@ VideoRecorder::VideoRecorder(const std::string& path, cv::Size camera_size,
 
 VideoRecorder::~VideoRecorder() {
   if (!closed_) {
-    writer_.release();
+    writer_.Release();
     std::remove(tmp_.c_str());
   }
 }
@@ -89,13 +89,13 @@ void VideoRecorder::OnFrame(const FrameInfo& info) {
   cv::putText(img, buf, {8, 18}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(255, 255, 255), 1,
               cv::LINE_AA);
   if (img.size() != size_) cv::resize(img, img, size_);
-  writer_.write(img);
+  writer_.Write(img);
   ++frames_;
 }
 
 void VideoRecorder::Close() {
   if (closed_) return;
-  writer_.release();
+  writer_.Release();
   closed_ = true;
   io::CommitTemp(tmp_, path_);
 }
@@ -108,15 +108,15 @@ RawVideoRecorder::RawVideoRecorder(const std::string& path, cv::Size size, RawCo
     throw io::ConfigError(path + ": --record-raw needs a .avi or .mkv file name");
   }
   if (size.area() == 0) throw io::ConfigError(path + ": --record-raw needs --mode vision");
-  const int fourcc = codec == RawCodec::kHuffyuv ? cv::VideoWriter::fourcc('H', 'F', 'Y', 'U')
-                     : codec == RawCodec::kFfv1  ? cv::VideoWriter::fourcc('F', 'F', 'V', '1')
-                                                 : cv::VideoWriter::fourcc('M', 'J', 'P', 'G');
+  const int fourcc = codec == RawCodec::kHuffyuv ? codec::Fourcc('H', 'F', 'Y', 'U')
+                     : codec == RawCodec::kFfv1  ? codec::Fourcc('F', 'F', 'V', '1')
+                                                 : codec::Fourcc('M', 'J', 'P', 'G');
   try {
-    writer_.open(tmp_, cv::CAP_FFMPEG, fourcc, fps, size_, true);
-  } catch (const cv::Exception& e) {
-    throw io::ConfigError(path + ": cannot open the video writer: " + e.what());
+    writer_.Open(tmp_, fourcc, fps, size_, true, codec::Backend::kFfmpeg);
+  } catch (const codec::Error& e) {
+    throw io::ConfigError(path + ": cannot open the video writer: " + e.reason());
   }
-  if (!writer_.isOpened()) {
+  if (!writer_.IsOpened()) {
     std::remove(tmp_.c_str());
     throw io::ConfigError(path + ": this OpenCV build cannot write " + ChoiceName(codec) + " in " +
                           ext + " (no ffmpeg videoio backend?)");
@@ -125,23 +125,23 @@ RawVideoRecorder::RawVideoRecorder(const std::string& path, cv::Size size, RawCo
 
 RawVideoRecorder::~RawVideoRecorder() {
   if (!closed_) {
-    writer_.release();
+    writer_.Release();
     std::remove(tmp_.c_str());
   }
 }
 
 void RawVideoRecorder::OnFrame(const FrameInfo& info) {
   if (info.raw_frame && !info.raw_frame->empty()) {
-    writer_.write(*info.raw_frame);
+    writer_.Write(*info.raw_frame);
   } else {
-    writer_.write(cv::Mat(size_, CV_8UC3, cv::Scalar(0, 0, 0)));  // dropped: black
+    writer_.Write(cv::Mat(size_, CV_8UC3, cv::Scalar(0, 0, 0)));  // dropped: black
   }
   ++frames_;
 }
 
 void RawVideoRecorder::Close() {
   if (closed_) return;
-  writer_.release();
+  writer_.Release();
   closed_ = true;
   io::CommitTemp(tmp_, path_);
 }

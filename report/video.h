@@ -5,8 +5,9 @@
 #include <memory>
 #include <string>
 
-#include <opencv2/videoio.hpp>
+#include <opencv2/core.hpp>
 
+#include "codec/codec.h"
 #include "common/choice.h"
 #include "common/field.h"
 #include "match/observer.h"
@@ -49,7 +50,7 @@ class VideoRecorder : public match::MatchObserver {
   BallParams ball_;
   FieldView view_;
   cv::Mat background_;
-  cv::VideoWriter writer_;
+  codec::VideoWriter writer_;
   int frames_ = 0;
   bool closed_ = false;
   double t0_s_ = -1e300, t1_s_ = 1e300;
@@ -86,7 +87,7 @@ class RawVideoRecorder : public match::MatchObserver {
  private:
   std::string path_, tmp_;
   cv::Size size_;
-  cv::VideoWriter writer_;
+  codec::VideoWriter writer_;
   int frames_ = 0;
   bool closed_ = false;
 };

@@ -10,7 +10,8 @@ function(sb_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()
 
-sb_add_module_subdirs(common sim camera vision predict controller match io bench report net tools fuzz)
+sb_add_module_subdirs(common sim camera vision predict controller match codec io bench report net tools
+                      fuzz)
 
 # The tree follows .clang-format.
 find_program(SB_CLANG_FORMAT clang-format)

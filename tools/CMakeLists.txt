@@ -14,4 +14,5 @@ add_executable(soccerbench
   controller_args.cc
   pattern_args.cc
 )
-target_link_libraries(soccerbench PRIVATE sb::match sb::io sb::bench sb::report sb::net CLI11::CLI11)
+target_link_libraries(soccerbench PRIVATE sb::match sb::io sb::bench sb::report sb::net sb::codec
+  CLI11::CLI11)

@@ -2,7 +2,6 @@
 // (so the dynamic windows carry from frame to frame) and prints detections;
 // with --video, tracks a video or image sequence (tools/detect_video.cc).
 #include <unistd.h>
-#include <opencv2/imgcodecs.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -14,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "codec/codec.h"
 #include "common/angle.h"
 #include "io/files.h"
 #include "io/vision_io.h"
@@ -219,7 +219,7 @@ void AddDetectCommand(CLI::App& app, Handler* run) {
           pipeline.DrawOverlay(out, d);
           const std::string& dst = overlay_of[k];
           const std::string tmp = io::TempPathFor(dst);
-          if (!cv::imwrite(tmp, out)) {
+          if (!codec::WriteImage(tmp, out)) {
             std::filesystem::remove(tmp);
             std::cerr << "soccerbench: " << dst << ": cannot write overlay\n";
             status = 2;

@@ -22,8 +22,7 @@
 #include "tools/pattern_args.h"
 
 #ifdef SB_WITH_OSMESA
-#include <opencv2/imgcodecs.hpp>
-
+#include "codec/codec.h"
 #include "io/camera_io.h"
 #include "sim/camera/renderer.h"
 #endif
@@ -147,7 +146,7 @@ int RunRender(const RenderOptions& o) {
   if (o.out.empty()) return 0;
   const camera::Frame frame = renderer.Render(state);
   const std::string tmp = io::TempPathFor(o.out);
-  if (!cv::imwrite(tmp, frame.bgr)) {
+  if (!codec::WriteImage(tmp, frame.bgr)) {
     std::remove(tmp.c_str());
     throw io::ConfigError(o.out + ": cannot write the image (unknown extension or directory?)");
   }

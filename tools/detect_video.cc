@@ -1,7 +1,6 @@
 #include "tools/detect_video.h"
 
 #include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -13,6 +12,7 @@
 #include <sstream>
 
 #include "bench/progress.h"
+#include "codec/codec.h"
 #include "common/types.h"
 #include "io/files.h"
 #include "vision/pipeline.h"
@@ -48,7 +48,7 @@ class FrameSource {
     }
     if (!std::ifstream(video).good()) throw io::ConfigError("--video " + video + ": cannot read");
     // ffmpeg only: the default backend list would also read "%d" file patterns.
-    if (!cap_.open(video, cv::CAP_FFMPEG)) {
+    if (!cap_.Open(video, codec::Backend::kFfmpeg)) {
       throw io::ConfigError("--video " + video + ": not a video this OpenCV build can decode");
     }
   }
@@ -57,20 +57,20 @@ class FrameSource {
   const std::vector<std::string>& files() const { return files_; }
   /// Frames per second stored in the video (0 when none, or for a sequence).
   double fps() const {
-    const double f = is_sequence() ? 0.0 : cap_.get(cv::CAP_PROP_FPS);
+    const double f = is_sequence() ? 0.0 : cap_.Get(codec::VideoProp::kFps);
     return std::isfinite(f) && f > 0 ? f : 0.0;
   }
   /// Frame count the container claims (may be approximate), -1 when unknown.
   int count() const {
     if (is_sequence()) return static_cast<int>(files_.size());
-    const double n = cap_.get(cv::CAP_PROP_FRAME_COUNT);
+    const double n = cap_.Get(codec::VideoProp::kFrameCount);
     return std::isfinite(n) && n > 0 ? static_cast<int>(n) : -1;
   }
 
   /// Skips `n` frames; false when the input ends first.
   bool Skip(int n) {
     for (; n > 0; --n, ++next_) {
-      if (is_sequence() ? next_ >= static_cast<int>(files_.size()) : !cap_.grab()) return false;
+      if (is_sequence() ? next_ >= static_cast<int>(files_.size()) : !cap_.Grab()) return false;
     }
     return true;
   }
@@ -84,7 +84,7 @@ class FrameSource {
       ++next_;
       return true;
     }
-    if (!cap_.read(*out) || out->empty()) return false;
+    if (!cap_.Read(out) || out->empty()) return false;
     if (out->size() != expected_ || out->type() != CV_8UC3) {
       throw io::ConfigError("--video " + video_ + ": frame " + std::to_string(next_) + " is " +
                             SizeText(out->size()) + ", the calibration " + calib_ + " is for " +
@@ -98,7 +98,7 @@ class FrameSource {
   std::string video_, calib_;
   cv::Size expected_;
   std::vector<std::string> files_;
-  cv::VideoCapture cap_;
+  codec::VideoReader cap_;
   int next_ = 0;
 };
 
@@ -196,12 +196,11 @@ DetectVideoSummary DetectVideo(const DetectVideoOptions& o, vision::VisionConfig
   }
 
   std::unique_ptr<TempFile> overlay_file;
-  cv::VideoWriter writer;
+  codec::VideoWriter writer;
   if (!o.overlay.empty()) {
     overlay_file = std::make_unique<TempFile>(o.overlay);
-    writer.open(overlay_file->tmp, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 1.0 / period_s,
-                size, true);
-    if (!writer.isOpened()) {
+    writer.Open(overlay_file->tmp, codec::Fourcc('M', 'J', 'P', 'G'), 1.0 / period_s, size, true);
+    if (!writer.IsOpened()) {
       throw io::ConfigError("--overlay " + o.overlay + ": cannot open an MJPG video writer");
     }
   }
@@ -248,10 +247,10 @@ DetectVideoSummary DetectVideo(const DetectVideoOptions& o, vision::VisionConfig
       }
     }
     csv << "\n";
-    if (writer.isOpened()) {
+    if (writer.IsOpened()) {
       pipeline.DrawOverlay(img, d);
       if (hint) cv::circle(img, *hint, 4, cv::Scalar(255, 0, 255), 1, cv::LINE_AA);
-      writer.write(img);
+      writer.Write(img);
     }
     if (progress.enabled()) {
       char note[48];
@@ -273,7 +272,7 @@ DetectVideoSummary DetectVideo(const DetectVideoOptions& o, vision::VisionConfig
     out.flush();
     if (!out) throw io::ConfigError("--csv " + o.csv + ": write failed");
   }
-  if (writer.isOpened()) writer.release();
+  if (writer.IsOpened()) writer.Release();
   if (overlay_file) overlay_file->Commit();
   if (csv_file) csv_file->Commit();
   return sum;

@@ -5,4 +5,6 @@ set(SB_IO_TESTS vision_io_test.cc record_test.cc rules_io_test.cc scenario_io_te
 if(SB_WITH_OSMESA)
   list(APPEND SB_IO_TESTS camera_io_test.cc)
 endif()
-sb_add_test(io_test SOURCES ${SB_IO_TESTS} LIBS sb::io sb_vision_testing LABELS io)
+# imgcodecs: image_header_test encodes its own inputs.
+sb_add_test(io_test SOURCES ${SB_IO_TESTS} LIBS sb::io sb_vision_testing OpenCV::imgcodecs
+  LABELS io)
