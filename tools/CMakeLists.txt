@@ -14,5 +14,6 @@ add_executable(soccerbench
   controller_args.cc
   pattern_args.cc
 )
+target_compile_definitions(soccerbench PRIVATE SB_VERSION="${PROJECT_VERSION}")
 target_link_libraries(soccerbench PRIVATE sb::match sb::io sb::bench sb::report sb::net sb::codec
   CLI11::CLI11)

@@ -8,6 +8,7 @@
 
 int main(int argc, char** argv) {
   CLI::App app{"soccerbench: a reproducible robot-soccer (VSSS 3 v 3) test bench"};
+  app.set_version_flag("--version", "soccerbench " SB_VERSION);
   app.require_subcommand(1);
   sb::tools::Handler run;
   sb::tools::AddSimCommand(app, &run);

@@ -5,6 +5,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <string>
 
 #include "tests/cli_fixture.h"
@@ -106,6 +107,12 @@ TEST_F(Cli, MatchTakesTheLastOfARepeatedOption) {
   std::string out, err;
   ASSERT_EQ(Run("match --mode truth --duration 1 --seed 2 --seed 3 --json", &out, &err), 0) << err;
   EXPECT_EQ(json::parse(out).at("seed"), 3);
+}
+
+TEST_F(Cli, VersionPrintsTheProjectVersionAndExitsZero) {
+  std::string out, err;
+  EXPECT_EQ(Run("--version", &out, &err), 0) << err;
+  EXPECT_TRUE(std::regex_match(out, std::regex("soccerbench [0-9]+\\.[0-9]+\\.[0-9]+\n"))) << out;
 }
 
 TEST_F(Cli, UnknownSubcommandOrOptionIsAUsageError) {
