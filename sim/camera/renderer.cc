@@ -88,41 +88,23 @@ struct Body {
   int samples = 1;  ///< time samples it needs
 };
 
-/// Flicker gain and pixel noise, fixed point and saturating: what the camera does
-/// to every byte after the scene is drawn. Gain in 1/128 steps so p * gq stays in
-/// 16 bits (gq <= 192). Byte i of a frame always takes noise sample nz[i].
-struct Finish {
-  bool on = false;                  ///< any gain or noise to apply
-  std::uint16_t gq16 = 128;         ///< gain * 128
-  const std::int8_t* nz = nullptr;  ///< noise of frame byte 0 (null: no noise)
-
-  std::uint8_t Byte(std::uint8_t p, size_t i) const {
-    const auto scaled = static_cast<std::int16_t>(
-        static_cast<std::uint16_t>(static_cast<std::uint16_t>(p) * gq16 + 64) >> 7);
-    const auto val = static_cast<std::int16_t>(scaled + (nz ? nz[i] : 0));
-    return static_cast<std::uint8_t>(val < 0 ? 0 : (val > 255 ? 255 : val));
-  }
-  /// dst[k] <- Byte(src[k], i0 + k) for k < n; the loops vectorise.
-  void Run(const std::uint8_t* src, std::uint8_t* dst, size_t i0, size_t n) const {
-    if (!on) {
-      std::memcpy(dst, src, n);
-    } else if (nz) {
-      const std::int8_t* z = nz + i0;
-      for (size_t k = 0; k < n; ++k) {
-        const auto scaled = static_cast<std::int16_t>(
-            static_cast<std::uint16_t>(static_cast<std::uint16_t>(src[k]) * gq16 + 64) >> 7);
-        const auto val = static_cast<std::int16_t>(scaled + z[k]);
-        dst[k] = static_cast<std::uint8_t>(val < 0 ? 0 : (val > 255 ? 255 : val));
-      }
-    } else {
-      for (size_t k = 0; k < n; ++k) {
-        const auto val = static_cast<std::uint16_t>(
-            static_cast<std::uint16_t>(static_cast<std::uint16_t>(src[k]) * gq16 + 64) >> 7);
-        dst[k] = static_cast<std::uint8_t>(val > 255 ? 255 : val);
-      }
+/// p <- sat(round(p * gq / 128) + nz) over n bytes (nz null: no noise).
+void ApplyGainAndNoise(std::uint8_t* px, const std::int8_t* nz, size_t n, std::uint16_t gq16) {
+  if (nz) {
+    for (size_t i = 0; i < n; ++i) {
+      const auto p = static_cast<std::uint16_t>(px[i]);
+      const auto scaled = static_cast<std::int16_t>(static_cast<std::uint16_t>(p * gq16 + 64) >> 7);
+      const auto val = static_cast<std::int16_t>(scaled + nz[i]);
+      px[i] = static_cast<std::uint8_t>(val < 0 ? 0 : (val > 255 ? 255 : val));
+    }
+  } else {
+    for (size_t i = 0; i < n; ++i) {
+      const auto p = static_cast<std::uint16_t>(px[i]);
+      const auto val = static_cast<std::uint16_t>(static_cast<std::uint16_t>(p * gq16 + 64) >> 7);
+      px[i] = static_cast<std::uint8_t>(val > 255 ? 255 : val);
     }
   }
-};
+}
 
 }  // namespace
 
@@ -178,12 +160,8 @@ struct Renderer::Impl {
     std::vector<int> span_lo, span_hi;  ///< per (sample, body) on the row: corners to test
   };
   mutable Scratch scratch;
-  /// This frame's gain and noise: set by Draw before any body is drawn, applied by
-  /// the composites to each body pixel as it is written (the background pixels get
-  /// it as they are copied), so the frame is written once.
-  mutable Finish finish;
   /// The last frame's pixels, reused when the caller has let go of that frame
-  /// (a fresh 0.9 MB buffer a frame costs page faults and cache misses).
+  /// (a fresh 0.9 MB buffer a frame costs page faults).
   mutable cv::Mat spare;
   /// Per corner row and group of kGroup corners (columns aligned to kGroup): the
   /// box xmin, xmax, ymin, ymax holding the rays' segments from z = 0 to zhi,
@@ -498,7 +476,6 @@ void Renderer::Impl::DrawRoiReference(const cv::Rect& roi, const std::vector<con
 void Renderer::Impl::CompositeReference(const cv::Rect& roi, const cv::Vec4f* acc, int mt,
                                         cv::Mat* out) const {
   const int gw = roi.width + 1;
-  const int w = sc->geom.width;
   const float inv = 1.0f / static_cast<float>(4 * mt);
   for (int y = 0; y < roi.height; ++y) {
     const int v = roi.y + y;
@@ -510,13 +487,12 @@ void Renderer::Impl::CompositeReference(const cv::Rect& roi, const cv::Vec4f* ac
     for (int x = 0; x < roi.width; ++x) {
       const int u = roi.x + x;
       const cv::Vec4f s = a0[x] + a0[x + 1] + a1[x] + a1[x + 1];
-      if (s[3] == 0.0f) continue;  // no body here: *out already holds the finished background
+      if (s[3] == 0.0f) continue;  // no body here: *out already holds the background
       const float gu = g ? g[u] : 1.0f;
       const float miss = 1.0f - s[3] * inv;
       for (int c = 0; c < 3; ++c) {
         const float val = gu * s[c] * inv + miss * static_cast<float>(bg[u][c]) + 0.5f;
-        const auto q = static_cast<std::uint8_t>(std::clamp(val, 0.0f, 255.0f));
-        dst[u][c] = finish.on ? finish.Byte(q, (static_cast<size_t>(v) * w + u) * 3 + c) : q;
+        dst[u][c] = static_cast<std::uint8_t>(std::clamp(val, 0.0f, 255.0f));
       }
     }
   }
@@ -529,7 +505,6 @@ void Renderer::Impl::CompositeReference(const cv::Rect& roi, const cv::Vec4f* ac
 void Renderer::Impl::Composite(const cv::Rect& roi, const cv::Vec4f* acc, const int* hit_lo,
                                const int* hit_hi, int mt, cv::Mat* out) const {
   const int gw = roi.width + 1;
-  const int w = sc->geom.width;
   const float inv = 1.0f / static_cast<float>(4 * mt);
   for (int y = 0; y < roi.height; ++y) {
     // Pixel x reads corners x and x + 1 of corner rows y and y + 1.
@@ -550,7 +525,7 @@ void Renderer::Impl::Composite(const cv::Rect& roi, const cv::Vec4f* acc, const 
                                 _mm_loadu_ps(a1[x].val)),
                      _mm_loadu_ps(a1[x + 1].val));
       const float hits = _mm_cvtss_f32(_mm_shuffle_ps(s, s, _MM_SHUFFLE(3, 3, 3, 3)));
-      if (hits == 0.0f) continue;  // no body here: *out already holds the finished background
+      if (hits == 0.0f) continue;  // no body here: *out already holds the background
       const float gu = g ? g[u] : 1.0f;
       const float miss = 1.0f - hits * inv;
       const __m128 b = _mm_setr_ps(bg[u][0], bg[u][1], bg[u][2], 0.0f);
@@ -559,23 +534,9 @@ void Renderer::Impl::Composite(const cv::Rect& roi, const cv::Vec4f* acc, const 
                                 _mm_mul_ps(_mm_set1_ps(miss), b)),
                      _mm_set1_ps(0.5f));
       const __m128 cl = _mm_min_ps(_mm_max_ps(val, _mm_setzero_ps()), _mm_set1_ps(255.0f));
-      __m128i q = _mm_cvttps_epi32(cl);  // 0..255 per lane
-      if (finish.on) {
-        // Finish::Byte in 32-bit lanes: p * gq < 2^16, so the 16-bit product is
-        // exact; the two saturating packs clamp to 0..255 as Byte does.
-        const size_t i = (static_cast<size_t>(v) * w + u) * 3;
-        const __m128i sc = _mm_srli_epi32(
-            _mm_add_epi32(_mm_mullo_epi16(q, _mm_set1_epi32(finish.gq16)), _mm_set1_epi32(64)), 7);
-        const __m128i nz = finish.nz
-                               ? _mm_setr_epi32(finish.nz[i], finish.nz[i + 1], finish.nz[i + 2], 0)
-                               : _mm_setzero_si128();
-        q = _mm_add_epi32(sc, nz);
-      }
-      const __m128i p16 = _mm_packs_epi32(q, q);
-      const auto px = static_cast<std::uint32_t>(_mm_cvtsi128_si32(_mm_packus_epi16(p16, p16)));
-      dst[u][0] = static_cast<std::uint8_t>(px);
-      dst[u][1] = static_cast<std::uint8_t>(px >> 8);
-      dst[u][2] = static_cast<std::uint8_t>(px >> 16);
+      alignas(16) std::int32_t q[4];
+      _mm_store_si128(reinterpret_cast<__m128i*>(q), _mm_cvttps_epi32(cl));
+      for (int c = 0; c < 3; ++c) dst[u][c] = static_cast<std::uint8_t>(q[c]);
 #else
       const cv::Vec4f s = a0[x] + a0[x + 1] + a1[x] + a1[x + 1];
       if (s[3] == 0.0f) continue;
@@ -583,8 +544,7 @@ void Renderer::Impl::Composite(const cv::Rect& roi, const cv::Vec4f* acc, const 
       const float miss = 1.0f - s[3] * inv;
       for (int c = 0; c < 3; ++c) {
         const float val = gu * s[c] * inv + miss * static_cast<float>(bg[u][c]) + 0.5f;
-        const auto q = static_cast<std::uint8_t>(std::clamp(val, 0.0f, 255.0f));
-        dst[u][c] = finish.on ? finish.Byte(q, (static_cast<size_t>(v) * w + u) * 3 + c) : q;
+        dst[u][c] = static_cast<std::uint8_t>(std::clamp(val, 0.0f, 255.0f));
       }
 #endif
     }
@@ -790,8 +750,6 @@ void Renderer::Impl::DrawRoi(const cv::Rect& roi, const std::vector<const Body*>
     if (j == roi.height) break;  // corner row below the last pixel row
     prefetch(sc->background.ptr<cv::Vec3b>(v) + roi.x, n * 3);
     if (!sc->gain.empty()) prefetch(sc->gain.ptr<float>(v) + roi.x, n * 4);
-    if (finish.nz)
-      prefetch(finish.nz + (static_cast<size_t>(v) * sc->geom.width + roi.x) * 3, n * 3);
   }
   const double o[3] = {sc->geom.c.x, sc->geom.c.y, sc->geom.c.z};
   std::array<int, kNumRobots + 1> lo{}, hi{};
@@ -1095,24 +1053,12 @@ Frame Renderer::Impl::Draw(const WorldState& state, const std::vector<cv::Rect>*
   } else {
     runs.emplace_back(0, static_cast<size_t>(w) * h * 3);
   }
-  // Global flicker and pixel noise (Finish), applied as each byte is written.
-  const bool noisy = !m.sc->noise.empty();
-  const bool flick = im.flicker > 0;
-  Finish& fin = m.finish;
-  fin = Finish{};
-  if (noisy || flick) {
-    const double g = flick ? std::clamp(1.0 + im.flicker * flicker_g, 0.5, 1.5) : 1.0;
-    const size_t n = static_cast<size_t>(w) * h * 3;
-    fin.on = true;
-    fin.gq16 = static_cast<std::uint16_t>(std::lround(g * 128.0));
-    fin.nz = noisy ? m.sc->noise.data() + noise_off % (m.sc->noise.size() - n + 1) : nullptr;
-  }
   // The last frame's buffer when nobody else holds it any more, else a new one.
   if (m.spare.u && m.spare.u->refcount > 1) m.spare.release();
   m.spare.create(h, w, CV_8UC3);
   frame.bgr = m.spare;
   for (const auto& [r0, r1] : runs) {
-    fin.Run(m.sc->background.data + r0, frame.bgr.data + r0, r0, r1 - r0);
+    std::memcpy(frame.bgr.data + r0, m.sc->background.data + r0, r1 - r0);
   }
 
   // Each pixel is recomputed from the background with every body whose box
@@ -1133,6 +1079,23 @@ Frame Renderer::Impl::Draw(const WorldState& state, const std::vector<cv::Rect>*
     }
   }
 
+  // Global flicker and pixel noise in one pass (fixed point, saturating). Byte
+  // i of the frame always takes noise sample nz[i]: the same in any run.
+  const bool noisy = !m.sc->noise.empty();
+  const bool flick = im.flicker > 0;
+  if (noisy || flick) {
+    const double g = flick ? std::clamp(1.0 + im.flicker * flicker_g, 0.5, 1.5) : 1.0;
+    const size_t n = static_cast<size_t>(w) * h * 3;
+    // Gain in 1/128 steps so p * gq stays in 16 bits (gq <= 192); the loops vectorise.
+    const auto gq16 = static_cast<std::uint16_t>(std::lround(g * 128.0));
+    const std::int8_t* nz0 =
+        noisy ? m.sc->noise.data() + noise_off % (m.sc->noise.size() - n + 1) : nullptr;
+    for (const auto& [r0, r1] : runs) {
+      std::uint8_t* px = frame.bgr.data + r0;
+      const size_t len = r1 - r0;
+      ApplyGainAndNoise(px, noisy ? nz0 + r0 : nullptr, len, gq16);
+    }
+  }
   return frame;
 }
 
