@@ -16,7 +16,7 @@ target_link_libraries(soccerbench_codec PRIVATE OpenCV::core OpenCV::imgcodecs O
 add_library(sb_codec codec.cc)
 add_library(sb::codec ALIAS sb_codec)
 target_include_directories(sb_codec PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sb_codec PUBLIC OpenCV::core PRIVATE ${CMAKE_DL_LIBS})
+target_link_libraries(sb_codec PUBLIC OpenCV::core PRIVATE sb::common ${CMAKE_DL_LIBS})
 # The build's own module, for programs that do not sit beside it (tests, fuzzers).
 target_compile_definitions(sb_codec PRIVATE
   SB_CODEC_MODULE_BUILD_PATH="$<TARGET_FILE:soccerbench_codec>")

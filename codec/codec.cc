@@ -1,13 +1,12 @@
 #include "codec/codec.h"
 
 #include <dlfcn.h>
-#include <limits.h>
 #include <sys/stat.h>
-#include <unistd.h>
 
 #include <cstdlib>
 
 #include "codec/module_abi.h"
+#include "common/companion.h"
 
 namespace sb::codec {
 
@@ -35,14 +34,8 @@ std::string FindModule() {
     }
     return env;
   }
-  std::string beside;
-  char self[PATH_MAX];
-  const ssize_t n = ::readlink("/proc/self/exe", self, sizeof self - 1);
-  if (n > 0) {
-    const std::string exe(self, static_cast<std::size_t>(n));
-    beside = exe.substr(0, exe.rfind('/') + 1) + kModuleName;
-    if (IsFile(beside)) return beside;
-  }
+  const std::string beside = BesideExecutable(kModuleName);
+  if (!beside.empty() && IsFile(beside)) return beside;
   const std::string built = SB_CODEC_MODULE_BUILD_PATH;
   if (IsFile(built)) return built;
   const std::string tried = beside.empty() || beside == built

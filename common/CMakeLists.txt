@@ -1,5 +1,6 @@
 add_library(sb_common
   angle.cc
+  companion.cc
   pattern.cc
   landmarks.cc
   rng.cc

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "common/companion.h"
 #include "sim/camera/scene_cache.h"
 
 extern char** environ;
@@ -138,14 +139,8 @@ std::string SceneHelperPath() {
     }
     return env;
   }
-  std::string beside;
-  char self[PATH_MAX];
-  const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
-  if (n > 0) {
-    std::string exe(self, static_cast<std::size_t>(n));
-    beside = exe.substr(0, exe.rfind('/') + 1) + "soccerbench-scene";
-    if (Executable(beside)) return beside;
-  }
+  const std::string beside = BesideExecutable("soccerbench-scene");
+  if (Executable(beside)) return beside;
   const std::string built = SB_SCENE_HELPER_BUILD_PATH;
   if (Executable(built)) return built;
   throw std::runtime_error("camera: the scene rasteriser soccerbench-scene is neither at " +
