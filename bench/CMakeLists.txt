@@ -2,6 +2,7 @@
 # resume, merge checks), the shooting drill, sweeps, scenario checks,
 # statistics, summaries and the progress line.
 add_library(sb_bench
+  ablate.cc
   bench.cc
   drill.cc
   invariants.cc

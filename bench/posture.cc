@@ -70,7 +70,7 @@ PostureTrial RunPostureTrial(const PostureOptions& d, const DrillEntry& e, int k
   if (d.plant == Plant::kKinematic) {
     const auto c = controller::MakeMotionController(e.kind, controller::MotionLimits{},
                                                     e.settings.rules ? &*e.settings.rules : nullptr,
-                                                    e.settings.gains);
+                                                    e.settings.gains, e.settings.arrival);
     controller::KinematicConfig kc;
     kc.period_s = 1e-3 * d.base.period_ms;
     kc.timeout_s = d.time_limit_s;

@@ -15,14 +15,22 @@
 namespace sb::bench {
 
 std::vector<TuneParameter> TuneParameters(match::ControllerKind kind) {
+  // Equal freedom: the task's arrival radius and the three gains for both laws, plus two
+  // shape parameters each: the fuzzy partitions' side nodes, the proportional law's creep
+  // floor (the shape of its translation term near the target). 6 and 6.
   const controller::MotionGains g;
-  std::vector<TuneParameter> p = {{"k_d", 0.2, 4.0, g.k_d}, {"k_a", 0.02, 1.0, g.k_a}};
+  const controller::Arrival a;
+  std::vector<TuneParameter> p = {{"arrival_radius_cm", 0.5, 5.0, a.radius_cm},
+                                  {"k_d", 0.2, 4.0, g.k_d},
+                                  {"k_a", 0.02, 1.0, g.k_a},
+                                  {"k_a_turn", 0.02, 1.0, g.k_a_turn}};
   if (kind == match::ControllerKind::kFuzzy) {
     const controller::FuzzyShape s;
-    p.push_back({"near_full_cm", 0.0, 5.0, s.near_full_cm});
-    p.push_back({"near_band_cm", 0.01, 10.0, s.far_full_cm - s.near_full_cm});
     p.push_back({"theta_r_side_deg", 30.0, 150.0, s.theta_r_side_deg});
     p.push_back({"theta_t_side_deg", 30.0, 150.0, s.theta_t_side_deg});
+  } else {
+    p.push_back({"creep_speed_cmps", 0.0, 20.0, g.creep_speed_cmps});
+    p.push_back({"creep_gain_per_s", 0.0, 3.3, g.creep_gain_per_s});
   }
   return p;
 }
@@ -30,16 +38,20 @@ std::vector<TuneParameter> TuneParameters(match::ControllerKind kind) {
 match::ControllerSettings SettingsFromParameters(match::ControllerKind kind,
                                                  const std::vector<double>& x) {
   match::ControllerSettings s;
-  s.gains.k_d = x.at(0);
-  s.gains.k_a = x.at(1);
+  s.arrival.radius_cm = x.at(0);
+  s.gains.k_d = x.at(1);
+  s.gains.k_a = x.at(2);
+  s.gains.k_a_turn = x.at(3);
   if (kind == match::ControllerKind::kFuzzy) {
+    // The Near step follows the arrival radius (FuzzyController); only the partitions move.
     controller::FuzzyShape shape;
-    shape.near_full_cm = x.at(2);
-    shape.far_full_cm = x.at(2) + x.at(3);  // a band, so the order can never flip
     shape.theta_r_side_deg = x.at(4);
     shape.theta_t_side_deg = x.at(5);
     s.rules = controller::RuleBase{controller::ReshapeRuleBase(controller::EmbeddedFll(), shape),
                                    "'tuned fuzzy_shoot.fll'", false};
+  } else {
+    s.gains.creep_speed_cmps = x.at(4);
+    s.gains.creep_gain_per_s = x.at(5);
   }
   return s;
 }

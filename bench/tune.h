@@ -30,8 +30,9 @@ struct TuneParameter {
   double start = 0.0;  ///< the paper's value, where the search starts
 };
 
-/// The parameters of a controller kind: proportional k_d, k_a (k_theta); fuzzy k_d,
-/// k_a, the Near band (near_full_cm, far_full_cm) and the theta partitions' side nodes.
+/// The parameters of a controller kind, the same number for both (equal freedom): the
+/// task's arrival radius, k_d, k_a (k_theta), k_a_turn, then two shape parameters: fuzzy,
+/// the theta_r and theta_t partitions' side nodes; proportional, its creep floor.
 std::vector<TuneParameter> TuneParameters(match::ControllerKind kind);
 
 /// Settings from a parameter vector (in TuneParameters order); fuzzy ones carry the

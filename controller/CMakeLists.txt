@@ -11,6 +11,7 @@ configure_file(${CMAKE_CURRENT_SOURCE_DIR}/fuzzy_shoot_fll.h.in
                ${SB_FLL_HEADER_DIR}/controller/fuzzy_shoot_fll.h @ONLY)
 
 add_library(sb_controller
+  arrival.cc
   fuzzy.cc
   fuzzy_shape.cc
   motion.cc

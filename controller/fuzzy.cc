@@ -48,10 +48,11 @@ void FindTerms(fl::OutputVariable* v, const std::string& src, std::array<fl::Con
 
 FuzzyController::FuzzyController(const MotionLimits& limits, const MotionGains& gains,
                                  const std::string& text, const std::string& source_name,
-                                 bool is_fis)
-    : limits_(limits), gains_(gains) {
+                                 bool is_fis, const Arrival& arrival)
+    : limits_(limits), gains_(gains), arrival_(arrival) {
   limits_.Validate();
   gains_.Validate();
+  arrival_.Validate();
   try {
     if (is_fis) {
       engine_.reset(fl::FisImporter().fromString(text));
@@ -67,6 +68,7 @@ FuzzyController::FuzzyController(const MotionLimits& limits, const MotionGains& 
   theta_t_ = RequireInput(engine_.get(), source_name, "theta_t");
   left_ = RequireOutput(engine_.get(), source_name, "left");
   right_ = RequireOutput(engine_.get(), source_name, "right");
+  if (arrival_.rule == ArrivalRule::kTask) FollowArrival(distance_, source_name);
   FindTerms(left_, source_name, &left_terms_);
   FindTerms(right_, source_name, &right_terms_);
   std::string status;
@@ -99,6 +101,27 @@ FuzzyController::FuzzyController(const MotionLimits& limits, const MotionGains& 
 }
 
 FuzzyController::~FuzzyController() = default;
+
+void FuzzyController::FollowArrival(fl::InputVariable* distance, const std::string& source) {
+  auto* near =
+      distance->hasTerm("Near") ? dynamic_cast<fl::Ramp*>(distance->getTerm("Near")) : nullptr;
+  auto* far =
+      distance->hasTerm("Far") ? dynamic_cast<fl::Ramp*>(distance->getTerm("Far")) : nullptr;
+  if (!near || !far) {
+    Fail(source,
+         "the task's arrival moves distance's Near and Far, which must be Ramp terms "
+         "(or use the arrival rule 'controller')");
+  }
+  const double r = arrival_.radius_cm;
+  // No band: the ramp sits just inside the radius, where ArrivalTurn decides, so the
+  // translation rules act alone from the radius out.
+  const double lo = gains_.near_band_cm > 0.0 ? r : r - 0.01;
+  const double hi = gains_.near_band_cm > 0.0 ? r + gains_.near_band_cm : r;
+  near->setStart(hi);
+  near->setEnd(lo);
+  far->setStart(lo);
+  far->setEnd(hi);
+}
 
 FuzzyInputs FuzzyController::Inputs(const Pose2& robot, const Pose2& target) {
   // SI -> paper units: cm and degrees. theta_r from the desired heading (rule 1's frame),
@@ -173,7 +196,15 @@ FuzzyDetail FuzzyController::Evaluate(const Pose2& robot, const Pose2& target) c
 }
 
 WheelCommand FuzzyController::Drive(const Pose2& robot, const Pose2& target) const {
-  return Evaluate(robot, target).command;
+  RequireFinitePose(robot, "robot");
+  RequireFinitePose(target, "target");
+  const FuzzyInputs in = Inputs(robot, target);
+  // The task's arrival, in the rule base's frame (desired heading 0, heading theta_r).
+  if (const auto turn = ArrivalTurn(arrival_, in.distance_cm, 0.0, in.theta_r_deg, gains_,
+                                    100.0 * limits_.max_wheel_speed_mps)) {
+    return {0.01 * turn->left, 0.01 * turn->right};
+  }
+  return EvaluateInputs(in).command;
 }
 
 }  // namespace sb::controller

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "controller/arrival.h"
 #include "controller/motion.h"
 
 namespace fl {
@@ -54,19 +55,23 @@ class FuzzyController : public MotionController {
   /// Builds from rule-base text. source_name names it in errors; is_fis selects the MATLAB
   /// importer. Throws std::invalid_argument "<source_name>: <reason>" if the text does not
   /// parse or lacks inputs distance/theta_r/theta_t or outputs left/right with Constant terms
-  /// forward/backward/turn.
+  /// forward/backward/turn. Under the task's arrival the distance terms Near and Far (Ramp
+  /// terms) move to [arrival.radius_cm, radius + gains.near_band_cm], so the rule base's
+  /// Near follows the task's radius; under ArrivalRule::kController they stay as written.
   FuzzyController(const MotionLimits& limits, const MotionGains& gains, const std::string& text,
-                  const std::string& source_name, bool is_fis);
+                  const std::string& source_name, bool is_fis, const Arrival& arrival = Arrival{});
   ~FuzzyController() override;
   FuzzyController(const FuzzyController&) = delete;
   FuzzyController& operator=(const FuzzyController&) = delete;
 
-  /// See MotionController::Drive.
+  /// See MotionController::Drive: the task's arrival (ArrivalTurn) inside its radius, the
+  /// rule base elsewhere.
   WheelCommand Drive(const Pose2& robot, const Pose2& target) const override;
   /// ControllerKind::kFuzzy.
   ControllerKind kind() const override { return ControllerKind::kFuzzy; }
 
-  /// Drive() with every intermediate value.
+  /// The rule base's evaluation with every intermediate value (no arrival rule: what the
+  /// engine alone gives).
   FuzzyDetail Evaluate(const Pose2& robot, const Pose2& target) const;
   /// Evaluate() from inputs already in the rule base's frame.
   FuzzyDetail EvaluateInputs(const FuzzyInputs& in) const;
@@ -81,8 +86,12 @@ class FuzzyController : public MotionController {
   static FuzzyInputs Inputs(const Pose2& robot, const Pose2& target);
 
  private:
+  // Moves distance's Near/Far ramps to the task's arrival radius (see the constructor).
+  void FollowArrival(fl::InputVariable* distance, const std::string& source);
+
   MotionLimits limits_;
   MotionGains gains_;
+  Arrival arrival_;
   std::unique_ptr<fl::Engine> engine_;
   fl::InputVariable* distance_ = nullptr;
   fl::InputVariable* theta_r_ = nullptr;

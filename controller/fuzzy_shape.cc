@@ -62,4 +62,31 @@ std::string ReshapeRuleBase(const std::string& fll, const FuzzyShape& shape) {
   return fl::FllExporter().toString(e.get());
 }
 
+std::string WithoutBackwardRules(const std::string& fll) {
+  std::unique_ptr<fl::Engine> e;
+  try {
+    e.reset(fl::FllImporter().fromString(fll));
+  } catch (const fl::Exception& ex) {
+    throw std::invalid_argument(std::string("WithoutBackwardRules: ") + ex.what());
+  }
+  int changed = 0;
+  for (fl::RuleBlock* block : e->ruleBlocks()) {
+    for (fl::Rule* rule : block->rules()) {
+      std::string text = rule->getText();
+      const std::string from = " is backward", to = " is forward";
+      bool any = false;
+      for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at)) {
+        text.replace(at, from.size(), to);
+        any = true;
+      }
+      if (any) {
+        rule->setText(text);
+        ++changed;
+      }
+    }
+  }
+  if (changed == 0) throw std::invalid_argument("WithoutBackwardRules: no rule selects backward");
+  return fl::FllExporter().toString(e.get());
+}
+
 }  // namespace sb::controller

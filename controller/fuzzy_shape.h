@@ -22,4 +22,10 @@ struct FuzzyShape {
 /// std::invalid_argument when the text lacks those variables or terms.
 std::string ReshapeRuleBase(const std::string& fll, const FuzzyShape& shape);
 
+/// The FuzzyLite Language text of `fll` with every rule that selects the backward
+/// sub-controller selecting the forward one instead (the ablation "no backward rules").
+/// Throws std::invalid_argument when the text does not parse or has no such rule (the
+/// ablation would change nothing).
+std::string WithoutBackwardRules(const std::string& fll);
+
 }  // namespace sb::controller

@@ -39,17 +39,18 @@ std::unique_ptr<MotionController> MakeMotionController(ControllerKind kind,
 std::unique_ptr<MotionController> MakeMotionController(ControllerKind kind,
                                                        const MotionLimits& limits,
                                                        const RuleBase* rules,
-                                                       const MotionGains& gains) {
+                                                       const MotionGains& gains,
+                                                       const Arrival& arrival) {
   switch (kind) {
     case ControllerKind::kProportional:
-      return std::make_unique<ProportionalController>(limits, gains);
+      return std::make_unique<ProportionalController>(limits, gains, arrival);
     case ControllerKind::kFuzzy:
       if (!rules) {
         return std::make_unique<FuzzyController>(limits, gains, EmbeddedFll(),
-                                                 "embedded fuzzy_shoot.fll", false);
+                                                 "embedded fuzzy_shoot.fll", false, arrival);
       }
       return std::make_unique<FuzzyController>(limits, gains, rules->text, rules->source,
-                                               rules->fis);
+                                               rules->fis, arrival);
   }
   throw std::invalid_argument("MakeMotionController: unknown controller kind");
 }

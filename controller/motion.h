@@ -8,6 +8,7 @@
 
 #include "common/choice.h"
 #include "common/types.h"
+#include "controller/arrival.h"
 #include "controller/subcontrollers.h"
 
 namespace sb::controller {
@@ -54,11 +55,13 @@ std::unique_ptr<MotionController> MakeMotionController(ControllerKind kind,
                                                        const MotionLimits& limits,
                                                        const RuleBase* rules = nullptr);
 
-/// As above with explicit gains (default-constructed MotionGains are the paper's).
+/// As above with explicit gains (default-constructed MotionGains are the paper's) and
+/// arrival (default: the task's 1.70 cm for every law).
 std::unique_ptr<MotionController> MakeMotionController(ControllerKind kind,
                                                        const MotionLimits& limits,
                                                        const RuleBase* rules,
-                                                       const MotionGains& gains);
+                                                       const MotionGains& gains,
+                                                       const Arrival& arrival = Arrival{});
 
 /// Path of the shipped rule base in the source tree (compile definition SB_CONTROLLER_DIR).
 std::string DefaultFllPath();

@@ -7,10 +7,12 @@
 
 namespace sb::controller {
 
-ProportionalController::ProportionalController(const MotionLimits& limits, const MotionGains& gains)
-    : limits_(limits), gains_(gains) {
+ProportionalController::ProportionalController(const MotionLimits& limits, const MotionGains& gains,
+                                               const Arrival& arrival)
+    : limits_(limits), gains_(gains), arrival_(arrival) {
   limits_.Validate();
   gains_.Validate();
+  arrival_.Validate();
 }
 
 WheelCommand ProportionalController::Drive(const Pose2& robot, const Pose2& target) const {
@@ -23,7 +25,10 @@ WheelCommand ProportionalController::Drive(const Pose2& robot, const Pose2& targ
   const double theta_r_deg = RadToDeg(robot.theta);
   const double max_cmps = 100.0 * limits_.max_wheel_speed_mps;
   WheelSpeedsCmps w;
-  if (d_cm < gains_.arrive_radius_cm) {
+  if (const auto turn =
+          ArrivalTurn(arrival_, d_cm, RadToDeg(target.theta), theta_r_deg, gains_, max_cmps)) {
+    w = *turn;  // the task's arrival, the same rule as every law's
+  } else if (arrival_.rule == ArrivalRule::kController && d_cm < gains_.arrive_radius_cm) {
     // At the position: the control force is "recalculated for turning".
     w = TurnControl(RadToDeg(target.theta), theta_r_deg, gains_, max_cmps);
   } else {

@@ -4,16 +4,19 @@
 
 #include <string>
 
+#include "controller/arrival.h"
 #include "controller/motion.h"
 
 namespace sb::controller {
 
-/// Proportional controller: ProportionalControl while farther than gains.arrive_radius_cm,
-/// TurnControl (eq. 16) inside it. Stateless: the phase is decided from the inputs alone.
+/// Proportional controller: ProportionalControl until the arrival radius (the task's, or
+/// under ArrivalRule::kController gains.arrive_radius_cm), TurnControl (eq. 16) inside it.
+/// Stateless: the phase is decided from the inputs alone.
 class ProportionalController : public MotionController {
  public:
-  /// Validates limits and gains (std::invalid_argument).
-  ProportionalController(const MotionLimits& limits, const MotionGains& gains);
+  /// Validates limits, gains and arrival (std::invalid_argument).
+  ProportionalController(const MotionLimits& limits, const MotionGains& gains,
+                         const Arrival& arrival = Arrival{});
   /// See MotionController::Drive.
   WheelCommand Drive(const Pose2& robot, const Pose2& target) const override;
   /// ControllerKind::kProportional.
@@ -22,6 +25,7 @@ class ProportionalController : public MotionController {
  private:
   MotionLimits limits_;
   MotionGains gains_;
+  Arrival arrival_;
 };
 
 }  // namespace sb::controller

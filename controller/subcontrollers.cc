@@ -26,6 +26,7 @@ void MotionGains::Validate() const {
   RequireNonNegative(creep_speed_cmps, "creep_speed_cmps");
   RequireNonNegative(creep_gain_per_s, "creep_gain_per_s");
   RequireNonNegative(arrive_radius_cm, "arrive_radius_cm");
+  RequireNonNegative(near_band_cm, "near_band_cm");
 }
 
 WheelSpeedsCmps SaturateKeepRatio(WheelSpeedsCmps w, double max_cmps) {

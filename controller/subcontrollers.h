@@ -22,9 +22,15 @@ struct MotionGains {
   /// Slope of the creep term near d = 0 ((cm/s)/cm); kept small enough (< ~3.3/s) that the
   /// robot cannot orbit the target at the creep speed when the target is abeam.
   double creep_gain_per_s = 2.0;
-  /// Proportional controller only: inside this radius it stops translating and turns to
-  /// the desired heading (the paper's "recalculated for turning"), cm.
+  /// Proportional controller's own stop, used only under ArrivalRule::kController (an
+  /// ablation level; by default the task's Arrival decides for every law): inside this
+  /// radius it stops translating and turns to the desired heading, cm.
   double arrive_radius_cm = 1.0;
+  /// Fuzzy controller under the task's arrival: its rule base's Near term becomes a ramp
+  /// from Near = 1 at the arrival radius to Far = 1 at radius + near_band_cm, the band in
+  /// which rule 1's turn blends with the translation rules (the shipped 1.70-1.75 cm
+  /// step). 0: no blend, the turn starts at the radius as a step.
+  double near_band_cm = 0.05;
 
   /// Throws std::invalid_argument naming the field if a value is negative or not finite.
   void Validate() const;

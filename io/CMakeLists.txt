@@ -2,6 +2,7 @@
 # calibration, points, match options, scenarios) and the JSON match records,
 # with file:line errors; atomic output files. The modules themselves read no files.
 add_library(sb_io
+  ablation_io.cc
   camera_io.cc
   controller_io.cc
   files.cc

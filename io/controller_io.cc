@@ -8,27 +8,45 @@
 
 namespace sb::io {
 
+void ReadGains(StrictMap& m, const std::string& key, controller::MotionGains* k) {
+  if (!m.Has(key)) return;
+  StrictMap g = m.Child(key);
+  g.Get("k_d", &k->k_d);
+  g.Get("k_a", &k->k_a);
+  g.Get("k_a_turn", &k->k_a_turn);
+  g.Get("creep_speed_cmps", &k->creep_speed_cmps);
+  g.Get("creep_gain_per_s", &k->creep_gain_per_s);
+  g.Get("arrive_radius_cm", &k->arrive_radius_cm);
+  g.Get("near_band_cm", &k->near_band_cm);
+  g.Finish();
+  try {
+    k->Validate();
+  } catch (const std::invalid_argument& e) {
+    m.Fail(m.Raw(key), key, e.what());
+  }
+}
+
+void ReadArrival(StrictMap& m, const std::string& key, controller::Arrival* a) {
+  if (!m.Has(key)) return;
+  StrictMap c = m.Child(key);
+  c.GetChoice("rule", &a->rule);
+  c.Get("radius_cm", &a->radius_cm);
+  c.Get("heading_tol_deg", &a->heading_tol_deg);
+  c.Finish();
+  try {
+    a->Validate();
+  } catch (const std::invalid_argument& e) {
+    m.Fail(m.Raw(key), key, e.what());
+  }
+}
+
 ControllerFile LoadControllerFile(const std::string& path) {
   StrictMap m(LoadYamlFile(path), path);
   ControllerFile f;
   if (!m.Has("controller")) m.Fail(m.Raw("controller"), "controller", "is missing");
   m.GetChoice("controller", &f.kind);
-  {
-    StrictMap g = m.Child("gains");
-    controller::MotionGains& k = f.settings.gains;
-    g.Get("k_d", &k.k_d);
-    g.Get("k_a", &k.k_a);
-    g.Get("k_a_turn", &k.k_a_turn);
-    g.Get("creep_speed_cmps", &k.creep_speed_cmps);
-    g.Get("creep_gain_per_s", &k.creep_gain_per_s);
-    g.Get("arrive_radius_cm", &k.arrive_radius_cm);
-    g.Finish();
-    try {
-      k.Validate();
-    } catch (const std::invalid_argument& e) {
-      m.Fail(m.Raw("gains"), "gains", e.what());
-    }
-  }
+  ReadGains(m, "gains", &f.settings.gains);
+  ReadArrival(m, "arrival", &f.settings.arrival);
   m.Get("fll", &f.fll_path);
   m.Finish();
   if (!f.fll_path.empty()) {
@@ -57,7 +75,13 @@ std::string ControllerFileYaml(const ControllerFile& f, const std::string& comme
     << "  k_a_turn: " << g.k_a_turn << "\n"
     << "  creep_speed_cmps: " << g.creep_speed_cmps << "\n"
     << "  creep_gain_per_s: " << g.creep_gain_per_s << "\n"
-    << "  arrive_radius_cm: " << g.arrive_radius_cm << "\n";
+    << "  arrive_radius_cm: " << g.arrive_radius_cm << "\n"
+    << "  near_band_cm: " << g.near_band_cm << "\n";
+  const controller::Arrival& a = f.settings.arrival;
+  o << "arrival:\n"
+    << "  rule: " << ChoiceName(a.rule) << "\n"
+    << "  radius_cm: " << a.radius_cm << "\n"
+    << "  heading_tol_deg: " << a.heading_tol_deg << "\n";
   if (!f.fll_path.empty()) o << "fll: " << f.fll_path << "\n";
   return o.str();
 }

@@ -110,7 +110,12 @@ json SettingsJson(const match::ControllerSettings& s) {
           {"creep_speed_cmps", g.creep_speed_cmps},
           {"creep_gain_per_s", g.creep_gain_per_s},
           {"arrive_radius_cm", g.arrive_radius_cm},
-          {"rules_hash", rules}};
+          {"near_band_cm", g.near_band_cm},
+          {"rules_hash", rules},
+          {"arrival",
+           {{"rule", ChoiceName(s.arrival.rule)},
+            {"radius_cm", s.arrival.radius_cm},
+            {"heading_tol_deg", s.arrival.heading_tol_deg}}}};
 }
 
 // A pattern by name and content: an edited file under the same name is another run.

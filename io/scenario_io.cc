@@ -6,6 +6,7 @@
 
 #include "common/angle.h"
 #include "common/hash.h"
+#include "io/controller_io.h"
 #include "sim/sim.h"
 
 namespace sb::io {
@@ -384,6 +385,17 @@ void ReadMatchOptions(StrictMap& m, MatchOptions* o) {
     c.GetChoice("blue", &o->blue_controller);
     c.Finish();
   }
+  // Gains and the task's arrival for both teams (a controller file replaces a team's).
+  if (m.Has("gains")) {
+    controller::MotionGains g;
+    ReadGains(m, "gains", &g);
+    for (auto& s : o->settings) s.gains = g;
+  }
+  if (m.Has("arrival")) {
+    controller::Arrival a;
+    ReadArrival(m, "arrival", &a);
+    for (auto& s : o->settings) s.arrival = a;
+  }
   {
     StrictMap k = m.Child("keeper_controllers");
     for (const char* team : {"yellow", "blue"}) {
@@ -510,6 +522,11 @@ Scenario LoadScenario(const std::string& path) {
 
 Scenario ParseScenario(const std::string& text, const std::string& name) {
   return ParseNode(LoadYamlString(text, name), name, /*allow_expect=*/true);
+}
+
+MatchOptions ParseMatchConfigNode(const YAML::Node& root, const std::string& name,
+                                  const MatchOptions& base) {
+  return ParseNode(root, name, /*allow_expect=*/false, base).options;
 }
 
 MatchConfigFile LoadMatchConfigFile(const std::string& path, const MatchOptions& base) {

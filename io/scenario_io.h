@@ -38,6 +38,11 @@ struct MatchConfigFile {
 MatchConfigFile LoadMatchConfigFile(const std::string& path,
                                     const MatchOptions& base = MatchOptions{});
 
+/// Reads a match config already parsed (`name` stands for the file in messages) over
+/// `base`, as LoadMatchConfigFile does; throws ConfigError "name:line: key: message".
+MatchOptions ParseMatchConfigNode(const YAML::Node& root, const std::string& name,
+                                  const MatchOptions& base);
+
 /// "yellow0" .. "blue2" -> RobotId; throws std::invalid_argument.
 RobotId ParseRobotName(const std::string& s);
 /// RobotId -> "yellow0" .. "blue2".

@@ -243,8 +243,8 @@ struct MatchRunner::Impl {
     auto& m = motions[{static_cast<int>(team), kind}];
     if (!m) {
       const ControllerSettings& s = o.settings[static_cast<int>(team)];
-      m = controller::MakeMotionController(kind, cfg.limits, s.rules ? &*s.rules : nullptr,
-                                           s.gains);
+      m = controller::MakeMotionController(kind, cfg.limits, s.rules ? &*s.rules : nullptr, s.gains,
+                                           s.arrival);
     }
     return m;
   }

@@ -100,7 +100,10 @@ void Validate(const MatchOptions& o) {
           "faults.color_drift: hue_deg_per_min within 360, gain_per_min within 10");
     }
   }
-  for (const auto& s : o.settings) s.gains.Validate();
+  for (const auto& s : o.settings) {
+    s.gains.Validate();
+    s.arrival.Validate();
+  }
   for (const auto& r : o.initial.robots) {
     if (r.id.id < 0 || r.id.id >= kRobotsPerTeam)
       throw std::invalid_argument("robot id out of range");

@@ -137,6 +137,7 @@ struct InitialState {
 struct ControllerSettings {
   controller::MotionGains gains;              ///< the paper's by default
   std::optional<controller::RuleBase> rules;  ///< fuzzy rule base (unset = the shipped one)
+  controller::Arrival arrival;  ///< where the team's robots stop and turn (the task's rule)
 };
 
 /// Everything a match needs that is not a module default.

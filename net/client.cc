@@ -28,8 +28,8 @@ ClientStats RunClient(const match::MatchConfig& cfg, const ClientOptions& opt,
       opt.team == TeamColor::kYellow ? o.yellow_controller : o.blue_controller;
   const match::ControllerSettings& s = o.settings[t];
   const controller::TeamStrategy strategy(
-      cfg.strategy,
-      controller::MakeMotionController(kind, cfg.limits, s.rules ? &*s.rules : nullptr, s.gains));
+      cfg.strategy, controller::MakeMotionController(
+                        kind, cfg.limits, s.rules ? &*s.rules : nullptr, s.gains, s.arrival));
   controller::TeamState state{};
   auto predictor = predict::MakeBallPredictor(o.predictor, cfg.predictor);
   std::vector<predict::RobotFilter> filters(kNumRobots, predict::RobotFilter());

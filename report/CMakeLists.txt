@@ -2,6 +2,7 @@
 # (sweeps), match videos, trajectory CSV logs.
 add_library(sb_report
   ecdf_plot.cc
+  forest_plot.cc
   interval_plot.cc
   trajectory.cc
   video.cc

@@ -8,6 +8,7 @@ add_executable(soccerbench
   detect_video.cc
   cmd_match.cc
   cmd_scenario.cc
+  cmd_ablate.cc
   cmd_bench.cc
   cmd_tune.cc
   cmd_serve.cc

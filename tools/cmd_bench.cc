@@ -1,6 +1,7 @@
 // `soccerbench bench` (goal-rate benchmark, drill, sweep) and `soccerbench
 // merge` (shards -> the same summary).
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <stdexcept>
@@ -40,6 +41,7 @@ struct BenchArgs {
 
 struct MergeArgs {
   std::vector<std::string> files;
+  std::string design, plot;
   bool json = false;
 };
 
@@ -373,10 +375,21 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
 
   auto m = std::make_shared<MergeArgs>();
   CLI::App* mc = app.add_subcommand("merge", "Merge benchmark shards (JSONL) into one summary");
-  mc->add_option("files", m->files, "JSONL shard files")->required()->check(CLI::ExistingFile);
+  mc->add_option("files", m->files, "JSONL shard files (with --design: also folders)")
+      ->required()
+      ->check(CLI::ExistingPath);
   mc->add_flag("--json", m->json, "print the summary as JSON");
+  auto* o_design = mc->add_option("--design", m->design,
+                                  "the files are cells of this ablation design: print its report")
+                       ->check(CLI::ExistingFile);
+  auto* o_mplot = mc->add_option("--plot", m->plot, "with --design: PNG forest plot");
   mc->callback([=] {
     *run = [=]() -> int {
+      if (o_design->count()) return MergeAblation(m->design, m->files, m->json, m->plot);
+      Refuse(o_mplot->count() > 0, "--plot applies to merge --design only");
+      for (const auto& f : m->files) {
+        Refuse(std::filesystem::is_directory(f), f + ": a folder (ablation cells need --design)");
+      }
       std::vector<bench::SourcedRecord> all;
       for (const auto& f : m->files) {
         const io::JsonlFile jf = io::ReadJsonl(f);

@@ -80,6 +80,7 @@ void AddTuneCommand(CLI::App& app, Handler* run) {
       nlohmann::ordered_json j = {{"controller", ChoiceName(a->t.kind)},
                                   {"objective", ChoiceName(a->t.objective)},
                                   {"budget", a->t.budget},
+                                  {"free_parameters", r.parameters.size()},
                                   {"evaluations", r.evaluations},
                                   {"stop", r.stop_reason}};
       for (std::size_t i = 0; i < r.parameters.size(); ++i) {
@@ -94,8 +95,9 @@ void AddTuneCommand(CLI::App& app, Handler* run) {
       if (a->json) {
         std::cout << j.dump(2) << "\n";
       } else {
-        std::printf("tuned %s for %s: %d evaluations (%s)\n", ChoiceName(a->t.kind),
-                    ChoiceName(a->t.objective), r.evaluations, r.stop_reason.c_str());
+        std::printf("tuned %s for %s: %zu free parameters, %d evaluations (%s)\n",
+                    ChoiceName(a->t.kind), ChoiceName(a->t.objective), r.parameters.size(),
+                    r.evaluations, r.stop_reason.c_str());
         for (std::size_t i = 0; i < r.parameters.size(); ++i) {
           std::printf("  %-18s paper %8.4f -> tuned %8.4f\n", r.parameters[i].name.c_str(),
                       r.parameters[i].start, r.best[i]);

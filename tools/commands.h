@@ -10,6 +10,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "common/choice.h"
 
@@ -84,6 +85,12 @@ void AddMatchCommand(CLI::App& app, Handler* run);
 void AddScenarioCommand(CLI::App& app, Handler* run);
 /// Adds `soccerbench bench` and `soccerbench merge`.
 void AddBenchCommands(CLI::App& app, Handler* run);
+/// Adds `soccerbench ablate`.
+void AddAblateCommand(CLI::App& app, Handler* run);
+/// `merge --design D PATHS`: an ablation's cell files (or folders of them) into its
+/// report; exit 3 when matches are missing.
+int MergeAblation(const std::string& design, const std::vector<std::string>& paths, bool json,
+                  const std::string& plot);
 /// Adds `soccerbench tune`.
 void AddTuneCommand(CLI::App& app, Handler* run);
 /// Adds `soccerbench serve` and `soccerbench client` (FIRASim / VSSReferee protocol).

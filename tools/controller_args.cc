@@ -56,7 +56,7 @@ void ApplyControllerOptions(const ControllerArgs& a, bool home_given, bool away_
   for (const Side& s : sides) {
     const auto& r = s.settings->rules;
     controller::MakeMotionController(*s.kind, controller::MotionLimits{}, r ? &*r : nullptr,
-                                     s.settings->gains);
+                                     s.settings->gains, s.settings->arrival);
   }
 }
 

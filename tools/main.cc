@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   sb::tools::AddMatchCommand(app, &run);
   sb::tools::AddScenarioCommand(app, &run);
   sb::tools::AddBenchCommands(app, &run);
+  sb::tools::AddAblateCommand(app, &run);
   sb::tools::AddTuneCommand(app, &run);
   sb::tools::AddServeCommands(app, &run);
   // CLI11 reports an unknown first word as "A subcommand is required": name it.

@@ -123,21 +123,16 @@ TEST(PostureDrillTest, ThetaRRowsAndTheNearBandChangeTheTimeToPosture) {
     shared.replace(at, from.size(),
                    std::string(cell) + " then left is backward and right is backward");
   }
-  controller::FuzzyShape narrow;
-  narrow.near_full_cm = 1.00;
-  narrow.far_full_cm = 1.05;
+  // The task's arrival at 1 cm instead of 1.7 (the fuzzy rule base's Near follows it).
+  match::ControllerSettings near_1cm;
+  near_1cm.arrival.radius_cm = 1.00;
+  match::ControllerSettings shared_rows;
+  shared_rows.rules = controller::RuleBase{shared, "shared", false};
   PostureOptions d = Drill(Plant::kKinematic, 100);
   d.jobs = 2;
-  d.entries = {
-      {"shipped", match::ControllerKind::kFuzzy, {}},
-      {"shared-rows",
-       match::ControllerKind::kFuzzy,
-       {{}, controller::RuleBase{shared, "shared", false}}},
-      {"near-1cm",
-       match::ControllerKind::kFuzzy,
-       {{},
-        controller::RuleBase{controller::ReshapeRuleBase(controller::EmbeddedFll(), narrow),
-                             "narrow", false}}}};
+  d.entries = {{"shipped", match::ControllerKind::kFuzzy, {}},
+               {"shared-rows", match::ControllerKind::kFuzzy, shared_rows},
+               {"near-1cm", match::ControllerKind::kFuzzy, near_1cm}};
   const auto r = RunPostureDrill(d);
   int rows_differ = 0;
   std::vector<double> shipped, near;

@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "controller/fuzzy.h"
+#include "controller/motion.h"
 
 namespace sb::bench {
 namespace {
@@ -10,7 +13,9 @@ namespace {
 TEST(TuneTest, ParametersStartAtThePapersValuesInsideTheirBoxes) {
   for (auto kind : {match::ControllerKind::kFuzzy, match::ControllerKind::kProportional}) {
     const auto p = TuneParameters(kind);
-    EXPECT_EQ(p.size(), kind == match::ControllerKind::kFuzzy ? 6u : 2u);
+    // Equal freedom: the same count for both laws, the arrival radius first.
+    EXPECT_EQ(p.size(), 6u);
+    EXPECT_EQ(p.at(0).name, "arrival_radius_cm");
     std::vector<double> x;
     for (const auto& q : p) {
       EXPECT_LE(q.lo, q.start) << q.name;
@@ -20,6 +25,7 @@ TEST(TuneTest, ParametersStartAtThePapersValuesInsideTheirBoxes) {
     const match::ControllerSettings s = SettingsFromParameters(kind, x);
     EXPECT_EQ(s.gains.k_d, controller::MotionGains{}.k_d);
     EXPECT_EQ(s.gains.k_a, controller::MotionGains{}.k_a);
+    EXPECT_EQ(s.arrival.radius_cm, controller::Arrival{}.radius_cm);
     if (kind == match::ControllerKind::kFuzzy) {
       // The start is the shipped rule base, reshaped to its own breakpoints: same outputs.
       ASSERT_TRUE(s.rules.has_value());
@@ -42,30 +48,39 @@ TEST(TuneTest, ParametersStartAtThePapersValuesInsideTheirBoxes) {
   }
 }
 
-// Every tuned fuzzy parameter reaches the rule base: moving it changes the output.
-TEST(TuneTest, EachFuzzyParameterChangesTheController) {
-  const auto p = TuneParameters(match::ControllerKind::kFuzzy);
-  std::vector<double> x0;
-  for (const auto& q : p) x0.push_back(q.start);
-  auto out = [](const match::ControllerSettings& s, double d, double r, double t) {
-    const controller::FuzzyController c(controller::MotionLimits{}, s.gains, s.rules->text, "x",
-                                        false);
-    return c.EvaluateInputs({d, r, t}).blended.left;
-  };
-  const auto base = SettingsFromParameters(match::ControllerKind::kFuzzy, x0);
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    std::vector<double> x = x0;
-    x[i] = p[i].start + 0.3 * (p[i].hi - p[i].start);
-    const auto s = SettingsFromParameters(match::ControllerKind::kFuzzy, x);
-    bool changed = false;
-    for (double d : {0.8, 1.02, 1.2, 2.0, 4.0, 30.0}) {
-      for (double r = -150; r <= 150; r += 50) {
-        for (double t = -160; t <= 160; t += 40) {
-          changed = changed || std::abs(out(s, d, r, t) - out(base, d, r, t)) > 1e-6;
+// Every tuned parameter of either law reaches its controller: moving it changes a wheel
+// command somewhere on a grid of robot poses round a target.
+TEST(TuneTest, EachParameterChangesTheController) {
+  for (auto kind : {match::ControllerKind::kFuzzy, match::ControllerKind::kProportional}) {
+    const auto p = TuneParameters(kind);
+    std::vector<double> x0;
+    for (const auto& q : p) x0.push_back(q.start);
+    auto drive = [kind](const match::ControllerSettings& s, const Pose2& robot) {
+      const auto c = controller::MakeMotionController(
+          kind, controller::MotionLimits{}, s.rules ? &*s.rules : nullptr, s.gains, s.arrival);
+      return c->Drive(robot, Pose2{0.0, 0.0, 0.5});
+    };
+    const auto base = SettingsFromParameters(kind, x0);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      std::vector<double> x = x0;
+      x[i] = p[i].start + 0.3 * (p[i].hi - p[i].start);
+      const auto s = SettingsFromParameters(kind, x);
+      bool changed = false;
+      for (double d_cm : {0.8, 1.2, 2.0, 2.6, 4.0, 30.0}) {
+        for (double b = -150; b <= 150; b += 50) {
+          for (double h = -160; h <= 160; h += 40) {
+            const double br = b * 3.14159265358979 / 180.0;
+            const Pose2 robot{-0.01 * d_cm * std::cos(br), -0.01 * d_cm * std::sin(br),
+                              h * 3.14159265358979 / 180.0};
+            const WheelCommand u = drive(s, robot), v = drive(base, robot);
+            changed =
+                changed ||
+                std::abs(u.left_mps - v.left_mps) + std::abs(u.right_mps - v.right_mps) > 1e-9;
+          }
         }
       }
+      EXPECT_TRUE(changed) << ChoiceName(kind) << " " << p[i].name;
     }
-    EXPECT_TRUE(changed) << p[i].name;
   }
 }
 

@@ -126,7 +126,7 @@ CASES = [
     Case("usage", "detect period 0", "detect --calib {d}/c.yaml --period 0 {d}/f.png",
          "'0' is not a number in [0.0001, 10]", files={"c.yaml": CALIB}),
     Case("usage", "merge of a missing file", "merge {d}/none.jsonl",
-         "files: File does not exist: {d}/none.jsonl"),
+         "files: Path does not exist: {d}/none.jsonl"),
     # --- scenario files ---
     Case("scenario", "missing file", "scenario {d}/none.yaml", "none.yaml: no such file"),
     Case("scenario", "empty file", "scenario {d}/s.yaml", "s.yaml: empty document",
