@@ -55,7 +55,7 @@ TEST(ControllerFuzzyRuleBase, ShippedFileLoadsAndMatchesTheEmbeddedCopy) {
   std::stringstream ss;
   ss << in.rdbuf();
   EXPECT_EQ(ss.str(), EmbeddedFll());
-  // Rule 1 is the turn; of the 25 grid rules 15 choose Forward and 10 Backward.
+  // Rule 1 is the turn; of the 25 grid rules 19 choose Forward and 6 Backward.
   EXPECT_EQ(c->rule_kind(0), SubController::kTurn);
   int fwd = 0, back = 0;
   for (std::size_t i = 1; i < c->num_rules(); ++i) {
