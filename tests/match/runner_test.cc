@@ -1,6 +1,11 @@
-// MatchRunner, the loop one period at a time: the same record as RunMatch, an
-// external team moves only by the commands handed in, and placements land.
+// MatchRunner, the loop one period at a time: an external team handed the built-in team's
+// commands plays RunMatch's match, an external team moves only by the commands handed in,
+// and placements land.
 #include <gtest/gtest.h>
+
+#include <array>
+#include <cstdint>
+#include <vector>
 
 #include "match/match.h"
 #include "match/runner.h"
@@ -15,18 +20,54 @@ MatchConfig Short(double s) {
   return BuildMatchConfig(o);
 }
 
-TEST(RunnerTest, SteppingByHandGivesRunMatchsRecord) {
+// Each frame RunMatch shows its observer: the capture tick, the world then, the commands.
+struct FrameLog : MatchObserver {
+  struct Frame {
+    std::int64_t tick = 0;
+    std::uint64_t world = 0;
+    std::array<WheelCommand, kNumRobots> commands{};
+  };
+  std::vector<Frame> frames;
+  void OnFrame(const FrameInfo& f) override {
+    frames.push_back({f.tick, Hash(*f.truth), f.commands});
+  }
+};
+
+// The truth is not the loop RunMatch is made of: a runner whose yellow team is external,
+// driven by a test-side team that hands in each period the commands RunMatch's built-in
+// yellow team issued in that period. Yellow's strategy never runs here, so a shift between
+// when the built-in commands act and when handed-in ones do, a period sensing another world
+// than the one it advances, or a loop that skips or repeats a step, plays another match.
+TEST(RunnerTest, AnExternalTeamSendingTheBuiltInCommandsPlaysRunMatchsMatch) {
   const MatchConfig cfg = Short(10.0);
-  const MatchResult a = RunMatch(cfg, 9);
+  FrameLog log;
+  const MatchResult a = RunMatch(cfg, 9, &log);
+  ASSERT_FALSE(log.frames.empty());
+  // The loop's cadence: one frame a period, captured at its start.
+  for (std::size_t k = 0; k < log.frames.size(); ++k) {
+    ASSERT_EQ(log.frames[k].tick, static_cast<std::int64_t>(k) * cfg.options.period_ms) << k;
+  }
   MatchRunner r(cfg, 9);
-  while (!r.done()) {
+  r.SetExternal(TeamColor::kYellow);
+  std::size_t k = 0;
+  for (; !r.done(); ++k) {
+    ASSERT_LT(k, log.frames.size());
+    const FrameLog::Frame& f = log.frames[k];
+    ASSERT_EQ(Hash(r.world()), f.world) << "frame " << k;
     r.Sense();
+    r.SetTeamCommands(TeamColor::kYellow, {f.commands[0], f.commands[1], f.commands[2]});
     r.Advance();
   }
   const MatchResult b = r.Finish();
-  EXPECT_EQ(a.final_hash, b.final_hash);
-  EXPECT_EQ(a.frames, b.frames);
-  EXPECT_EQ(a.home.shots, b.home.shots);
+  EXPECT_EQ(k, log.frames.size());
+  EXPECT_EQ(b.frames, a.frames);
+  EXPECT_EQ(b.final_hash, a.final_hash);
+  EXPECT_EQ(b.home.goals, a.home.goals);
+  EXPECT_EQ(b.away.goals, a.away.goals);
+  EXPECT_EQ(b.home.shots, a.home.shots);
+  EXPECT_EQ(b.kickoffs, a.kickoffs);
+  // The match is not a standstill: the commands replayed did something.
+  EXPECT_GT(a.home.shots + a.away.shots, 0);
 }
 
 // Yellow 2 alone on its side, a blue robot far off, referee off.
