@@ -9,6 +9,7 @@
 
 #include "bench/summary.h"
 #include "io/files.h"
+#include "match/match.h"
 
 namespace sb::bench {
 namespace {
@@ -69,6 +70,21 @@ TEST(BenchTest, EveryPairOfMatchesIsKickoffBalanced) {
   EXPECT_EQ(s.home.halves_kicked_off, s.away.halves_kicked_off);
 }
 
+// Match `index` of `b` played on its own with RunMatch, not through the bench: its seed,
+// and on odd matches home defends the right goal and away kicks off (bench.h).
+match::MatchResult Alone(const BenchOptions& b, std::int64_t index) {
+  MatchOptions o = b.match;
+  const bool swapped = index % 2 == 1;
+  if (swapped) {
+    o.yellow_defends_left = !o.yellow_defends_left;
+    o.initial.kicking_team = Opponent(o.initial.kicking_team);
+  }
+  match::MatchResult r = match::RunMatch(match::BuildMatchConfig(o), MatchSeed(b.seed, index));
+  r.index = index;
+  r.swapped = swapped;
+  return r;
+}
+
 TEST(BenchTest, RecordsMinusTimingAreIdenticalForOneAndTwoJobs) {
   BenchOptions one = Short(4, 3.0), two = one;
   two.jobs = 2;
@@ -86,11 +102,13 @@ TEST(BenchTest, RecordsMinusTimingAreIdenticalForOneAndTwoJobs) {
   for (std::size_t i = 0; i < a.size(); ++i) {
     EXPECT_EQ(io::ToJson(a[i], false).dump(), io::ToJson(b[i], false).dump()) << i;
     EXPECT_EQ(a[i].run, RunIdentity(one)) << i;
-    // The returned result is the record's.
-    io::Record from_return{a[i].run, ra[i]};
-    EXPECT_EQ(io::ToJson(from_return, false).dump(), io::ToJson(a[i], false).dump()) << i;
-    from_return.result = rb[i];
-    EXPECT_EQ(io::ToJson(from_return, false).dump(), io::ToJson(b[i], false).dump()) << i;
+    // The record and the returned result (one job and two) are the match played alone.
+    const io::json alone =
+        io::ToJson(io::Record{RunIdentity(one), Alone(one, static_cast<std::int64_t>(i))}, false);
+    for (const io::Record& r : {a[i], io::Record{a[i].run, ra[i]}, io::Record{b[i].run, rb[i]}}) {
+      const auto d = io::FirstDifference(alone, io::ToJson(r, false));
+      EXPECT_FALSE(d) << "match " << i << ", alone vs bench: " << *d;
+    }
   }
   // And different matches do differ in more than their seed.
   io::json x = io::ToJson(a[0], false), y = io::ToJson(a[2], false);
