@@ -104,7 +104,22 @@ StrictMap::StrictMap(YAML::Node node, std::string file, std::string path)
   }
 }
 
-bool StrictMap::Has(const std::string& key) const { return node_ && node_.IsMap() && node_[key]; }
+namespace {
+thread_local StrictMapKeyLog* key_log = nullptr;  // the innermost live one
+}  // namespace
+
+StrictMapKeyLog::StrictMapKeyLog() : outer_(key_log) { key_log = this; }
+
+StrictMapKeyLog::~StrictMapKeyLog() { key_log = outer_; }
+
+void StrictMap::Note(const std::string& key) const {
+  if (key_log) key_log->keys_.insert(Qualified(key));
+}
+
+bool StrictMap::Has(const std::string& key) const {
+  Note(key);  // every other lookup but Get goes through here
+  return node_ && node_.IsMap() && node_[key];
+}
 
 std::vector<std::string> StrictMap::Keys() const {
   std::vector<std::string> out;

@@ -31,6 +31,25 @@ YAML::Node LoadYamlString(const std::string& text, const std::string& name);
 /// "file:line" of a YAML position ("file" when it has none).
 std::string At(const std::string& file, const YAML::Mark& m);
 
+/// While one lives, the dotted path ("faults.light_step.gain") of every key a StrictMap on
+/// this thread asks for, present or not, is noted: a test can check that a sample file names
+/// every key a loader reads, and no other.
+class StrictMapKeyLog {
+ public:
+  StrictMapKeyLog();
+  ~StrictMapKeyLog();
+  StrictMapKeyLog(const StrictMapKeyLog&) = delete;
+  StrictMapKeyLog& operator=(const StrictMapKeyLog&) = delete;
+
+  /// The keys asked for so far.
+  const std::set<std::string>& keys() const { return keys_; }
+
+ private:
+  friend class StrictMap;
+  std::set<std::string> keys_;
+  StrictMapKeyLog* outer_;
+};
+
 /// A YAML mapping read key by key; Finish() rejects keys nobody asked for.
 class StrictMap {
  public:
@@ -43,6 +62,7 @@ class StrictMap {
   /// Reads an optional key into *out (left unchanged when absent).
   template <typename T>
   void Get(const std::string& key, T* out) {
+    Note(key);
     used_.insert(key);
     const YAML::Node v = node_[key];
     if (!v) return;
@@ -95,6 +115,7 @@ class StrictMap {
 
  private:
   std::string Qualified(const std::string& key) const;
+  void Note(const std::string& key) const;  // to the StrictMapKeyLog, if any
 
   YAML::Node node_;
   std::string file_;
