@@ -120,6 +120,36 @@ json PatternJson(const RobotPattern& p) {
   return {{"name", p.name}, {"hash", Hex(h.value())}};
 }
 
+// The kickoff placement of the defaults: no robot or ball placed, yellow kicks off.
+bool IsPlainKickoff(const match::InitialState& s) {
+  return s.kicking_team == TeamColor::kYellow && !s.explicit_robots && s.robots.empty() && !s.ball;
+}
+
+// The start placement, exact: a match placed otherwise or kicked off by the other team is
+// another run.
+json InitialJson(const match::InitialState& s) {
+  const auto pose = [](const Pose2& p) { return json::array({p.x, p.y, p.theta}); };
+  json robots = json::array();
+  for (const match::RobotSetup& r : s.robots) {
+    robots.push_back(
+        {{"robot", RobotName(r.id)},
+         {"active", r.active},
+         {"pose", pose(r.pose)},
+         {"twist", json::array({r.twist.vx, r.twist.vy, r.twist.omega})},
+         {"goto", r.goto_target ? pose(*r.goto_target) : json(nullptr)},
+         {"controller", r.controller ? json(ChoiceName(*r.controller)) : json(nullptr)}});
+  }
+  json ball = nullptr;
+  if (s.ball) {
+    ball = {{"pos", json::array({s.ball->pos.x, s.ball->pos.y})},
+            {"vel", json::array({s.ball->vel.x, s.ball->vel.y})}};
+  }
+  return {{"kicking_team", TeamName(s.kicking_team)},
+          {"explicit_robots", s.explicit_robots},
+          {"robots", robots},
+          {"ball", ball}};
+}
+
 }  // namespace
 
 const char* ProgramVersion() { return SB_VERSION; }
@@ -168,6 +198,9 @@ json RunJson(const match::MatchOptions& o, std::uint64_t base_seed, std::int64_t
       {"controllers",
        {{"home", SettingsJson(o.settings[0])}, {"away", SettingsJson(o.settings[1])}}},
       {"config_hash", config_hash ? json(Hex(*config_hash)) : json(nullptr)}};
+  // Sides and start placement only when not the defaults, so other runs' records are as before.
+  if (!o.yellow_defends_left) run["yellow_defends_left"] = false;
+  if (!IsPlainKickoff(o.initial)) run["initial"] = InitialJson(o.initial);
   // Only when set, so the records of runs without faults are as before.
   if (o.faults.Any()) {
     json battery = json::object();

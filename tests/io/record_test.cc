@@ -2,12 +2,19 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iomanip>
+#include <set>
+#include <sstream>
 
 #include "io/files.h"
+#include "io/scenario_io.h"
+#include "io/yaml_util.h"
 
 namespace sb::io {
 namespace {
@@ -61,29 +68,140 @@ TEST(RecordTest, EveryWallClockFigureIsUnderTiming) {
   EXPECT_EQ(j.at("half_kickoffs"), json({"blue", "yellow"}));
 }
 
-// Each input that defines a run changes the run object, so merge and resume can
-// tell runs apart by it.
-TEST(RecordTest, EveryRunInputChangesTheRunObject) {
+const std::string kEveryOption = std::string(SB_SOURCE_DIR) + "/tests/io/every_match_option.yaml";
+
+// The options a config mapping sets, read as the config loaders read it.
+MatchOptions ReadOptions(const YAML::Node& root) {
+  StrictMap m(root, kEveryOption);
+  MatchOptions o;
+  ReadMatchOptions(m, &o);
+  m.Finish();
+  match::Validate(o);
+  return o;
+}
+
+// Every key of a mapping by dotted path; the items of a list of mappings under the list's
+// key, as the reader names them ("robots.pose").
+void Keys(const YAML::Node& n, const std::string& prefix, std::set<std::string>* out) {
+  if (n.IsMap()) {
+    for (const auto& kv : n) {
+      const std::string k = prefix.empty() ? kv.first.Scalar() : prefix + "." + kv.first.Scalar();
+      out->insert(k);
+      Keys(kv.second, k, out);
+    }
+  } else if (n.IsSequence()) {
+    for (const auto& e : n) Keys(e, prefix, out);
+  }
+}
+
+// Every scalar value under n by its place ("robots[1].pose[2]"), in document order; the
+// nodes are n's own, so assigning one edits n.
+void Scalars(YAML::Node n, const std::string& at,
+             std::vector<std::pair<std::string, YAML::Node>>* out) {
+  if (n.IsMap()) {
+    for (auto kv : n) Scalars(kv.second, (at.empty() ? "" : at + ".") + kv.first.Scalar(), out);
+  } else if (n.IsSequence()) {
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      Scalars(n[i], at + "[" + std::to_string(i) + "]", out);
+    }
+  } else {
+    out->emplace_back(at, n);
+  }
+}
+
+// Values to try in place of `text`: the other bool, numbers nearby, or every name a choice
+// key takes (the first that loads is used).
+std::vector<std::string> OtherValues(const std::string& text) {
+  if (text == "true") return {"false"};
+  if (text == "false") return {"true"};
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  std::vector<std::string> out;
+  if (!text.empty() && *end == '\0') {
+    for (double d : {0.01, -0.01, 1.0, -1.0}) {
+      std::ostringstream s;
+      s << std::setprecision(12) << v + d;
+      out.push_back(s.str());
+    }
+    return out;
+  }
+  const auto add = [&](const auto& table) {
+    for (const auto& e : table) out.push_back(e.second);
+  };
+  add(ChoiceTable<match::Mode>::kNames);
+  add(ChoiceTable<ControllerKind>::kNames);
+  add(ChoiceTable<match::PredictorKind>::kNames);
+  add(ChoiceTable<match::CalibModel>::kNames);
+  add(ChoiceTable<TeamColor>::kNames);
+  for (int i = 0; i < kNumRobots; ++i) out.push_back(RobotName(RobotAt(i)));
+  out.insert(out.end(), {"kickoff", "placed"});
+  out.erase(std::remove(out.begin(), out.end(), text), out.end());
+  return out;
+}
+
+// Each value a config file sets is part of the run object, so merge and resume tell runs
+// apart by it. A hand-kept list of fields would miss the next one; instead the sample file
+// must name exactly the keys the reader asks for (StrictMapKeyLog notes absent keys too), so
+// a key added to ReadMatchOptions fails here until the file lists it, and then every value of
+// the file is changed, one at a time: one that does not reach RunJson fails.
+TEST(RecordTest, EveryValueOfAConfigFileChangesTheRunObject) {
+  const YAML::Node root = LoadYamlFile(kEveryOption);
+  MatchOptions options;
+  std::set<std::string> asked;
+  {
+    const StrictMapKeyLog log;
+    options = ReadOptions(root);
+    asked = log.keys();
+  }
+  std::set<std::string> in_file;
+  Keys(root, "", &in_file);
+  for (const std::string& k : asked) {
+    EXPECT_TRUE(in_file.count(k)) << "the reader asks for " << k << ": add it to " << kEveryOption;
+  }
+  for (const std::string& k : in_file) {
+    EXPECT_TRUE(asked.count(k)) << kEveryOption << " has " << k << ", which the reader ignores";
+  }
+  const json base = RunJson(options, 1, 10, std::nullopt);
+  std::vector<std::pair<std::string, YAML::Node>> scalars;
+  Scalars(root, "", &scalars);
+  ASSERT_GT(scalars.size(), 80u);
+  for (std::size_t k = 0; k < scalars.size(); ++k) {
+    const auto& [at, node] = scalars[k];
+    bool loaded = false;
+    for (const std::string& other : OtherValues(node.Scalar())) {
+      const YAML::Node edited = YAML::Clone(root);
+      std::vector<std::pair<std::string, YAML::Node>> places;
+      Scalars(edited, "", &places);
+      places[k].second = other;
+      MatchOptions o;
+      try {
+        o = ReadOptions(edited);
+      } catch (const std::exception&) {
+        continue;  // not a value this key takes
+      }
+      loaded = true;
+      EXPECT_TRUE(FirstDifference(base, RunJson(o, 1, 10, std::nullopt)))
+          << at << ": " << node.Scalar() << " -> " << other << " leaves the run object as it was";
+      break;
+    }
+    EXPECT_TRUE(loaded) << at << ": no other value of " << node.Scalar()
+                        << " loads; give OtherValues one";
+  }
+}
+
+// The run's inputs that are not config keys: seed, match count, the config file's hash, and
+// what --home-config / --pattern set.
+TEST(RecordTest, EveryRunInputBesidesTheConfigChangesTheRunObject) {
   const json base = RunJson(MatchOptions{}, 1, 10, std::nullopt);
   const std::vector<std::pair<const char*, std::function<void(MatchOptions&)>>> edits = {
-      {"duration_s", [](MatchOptions& o) { o.duration_s = 60; }},
-      {"mode", [](MatchOptions& o) { o.mode = match::Mode::kTruth; }},
-      {"home", [](MatchOptions& o) { o.yellow_controller = ControllerKind::kProportional; }},
-      {"away", [](MatchOptions& o) { o.blue_controller = ControllerKind::kFuzzy; }},
-      {"latency_ms", [](MatchOptions& o) { o.latency_ms = 70; }},
-      {"period_ms", [](MatchOptions& o) { o.period_ms = 20; }},
-      {"predictor", [](MatchOptions& o) { o.predictor = match::PredictorKind::kGh; }},
-      {"calibration", [](MatchOptions& o) { o.calib_model = match::CalibModel::kBilinear; }},
-      {"camera.noise_sigma", [](MatchOptions& o) { o.camera.noise_sigma = 4.0; }},
-      {"camera.tilt_deg", [](MatchOptions& o) { o.camera.tilt_deg = 10.0; }},
-      {"truth_noise.pos_sigma_m", [](MatchOptions& o) { o.truth_noise.pos_sigma_m = 0.004; }},
-      {"referee.two_halves", [](MatchOptions& o) { o.two_halves = false; }},
       {"controllers.home.k_d", [](MatchOptions& o) { o.settings[0].gains.k_d = 1.0; }},
       {"controllers.away.k_a_turn", [](MatchOptions& o) { o.settings[1].gains.k_a_turn = 0.3; }},
       {"controllers.home.rules_hash",
        [](MatchOptions& o) {
          o.settings[0].rules = controller::RuleBase{"x", "'x'", false};
        }},
+      {"patterns.away.name", [](MatchOptions& o) { o.patterns[1].name = "other"; }},
+      {"patterns.home.hash", [](MatchOptions& o) { o.patterns[0].robot_height_m = 0.08; }},
   };
   for (const auto& [name, edit] : edits) {
     MatchOptions o;
@@ -97,6 +215,19 @@ TEST(RecordTest, EveryRunInputChangesTheRunObject) {
   EXPECT_TRUE(FirstDifference(base, RunJson(MatchOptions{}, 1, 10, 0x1234u)));
   EXPECT_FALSE(FirstDifference(base, RunJson(MatchOptions{}, 1, 10, std::nullopt)));
   EXPECT_EQ(base.at("version").get<std::string>(), ProgramVersion());
+}
+
+// Sides and placement are in the run object only when not the defaults: the records of
+// kickoff runs are as they were before it carried them.
+TEST(RecordTest, KickoffRunsCarryNoSidesOrPlacement) {
+  const json plain = RunJson(MatchOptions{}, 1, 10, std::nullopt);
+  EXPECT_FALSE(plain.contains("yellow_defends_left"));
+  EXPECT_FALSE(plain.contains("initial"));
+  MatchOptions o;
+  o.initial.kicking_team = TeamColor::kBlue;
+  const json blue = RunJson(o, 1, 10, std::nullopt);
+  EXPECT_EQ(blue.at("initial").dump(),
+            R"({"kicking_team":"blue","explicit_robots":false,"robots":[],"ball":null})");
 }
 
 TEST(RecordTest, JsonlReaderKeepsCompleteLinesAndFlagsAKilledWritersTail) {
