@@ -140,10 +140,12 @@ std::vector<std::string> OtherValues(const std::string& text) {
 }
 
 // Each value a config file sets is part of the run object, so merge and resume tell runs
-// apart by it. A hand-kept list of fields would miss the next one; instead the sample file
-// must name exactly the keys the reader asks for (StrictMapKeyLog notes absent keys too), so
-// a key added to ReadMatchOptions fails here until the file lists it, and then every value of
-// the file is changed, one at a time: one that does not reach RunJson fails.
+// apart by it. A hand-kept list of fields misses the next one (it missed the placement and
+// the sides), so the test follows the reader instead: the sample file must name exactly the
+// keys ReadMatchOptions asks for (StrictMapKeyLog notes absent keys too, so a new key fails
+// here until the file lists it), and then each value of the file is changed on its own: one
+// that does not reach RunJson fails. Not covered: YAML read around StrictMap (its keys go
+// unnoted) and options no config key sets (the next test).
 TEST(RecordTest, EveryValueOfAConfigFileChangesTheRunObject) {
   const YAML::Node root = LoadYamlFile(kEveryOption);
   MatchOptions options;
