@@ -20,6 +20,9 @@ TEST(ControllerIoTest, RoundTripsGainsAndFindsTheRuleBaseBesideTheFile) {
   f.kind = match::ControllerKind::kFuzzy;
   f.settings.gains.k_d = 1.0 / 3.0;  // needs every digit to come back exactly
   f.settings.gains.k_a_turn = 0.35;
+  f.settings.gains.near_band_cm = 0.125;
+  f.settings.arrival.radius_cm = 2.0 / 3.0;
+  f.settings.arrival.heading_tol_deg = 2.5;
   f.fll_path = "sb_ctl_rules.fll";
   std::ofstream(Temp("sb_ctl_rules.fll")) << controller::EmbeddedFll();
   WriteFileAtomic(Temp("sb_ctl.yaml"), ControllerFileYaml(f, "tuned\nbudget 10"));
@@ -27,6 +30,10 @@ TEST(ControllerIoTest, RoundTripsGainsAndFindsTheRuleBaseBesideTheFile) {
   EXPECT_EQ(back.kind, match::ControllerKind::kFuzzy);
   EXPECT_EQ(back.settings.gains.k_d, 1.0 / 3.0);
   EXPECT_EQ(back.settings.gains.k_a_turn, 0.35);
+  EXPECT_EQ(back.settings.gains.near_band_cm, 0.125);
+  EXPECT_EQ(back.settings.arrival.radius_cm, 2.0 / 3.0);
+  EXPECT_EQ(back.settings.arrival.heading_tol_deg, 2.5);
+  EXPECT_EQ(back.settings.arrival.rule, controller::ArrivalRule::kTask);
   ASSERT_TRUE(back.settings.rules.has_value());
   EXPECT_EQ(back.settings.rules->text, controller::EmbeddedFll());
   std::filesystem::remove(Temp("sb_ctl.yaml"));
@@ -52,6 +59,12 @@ TEST(ControllerIoTest, BadFilesNameFileLineAndKey) {
             std::string::npos);
   EXPECT_NE(error("controller: fuzzy\nfll: missing.fll\n").find("missing.fll: cannot open file"),
             std::string::npos);
+  EXPECT_NE(
+      error("controller: fuzzy\narrival: {radius_cm: 0}\n").find(":2: arrival: Arrival.radius_cm"),
+      std::string::npos);
+  EXPECT_NE(
+      error("controller: fuzzy\narrival: {rule: own}\n").find("'own' is not task | controller"),
+      std::string::npos);
   std::filesystem::remove(Temp("sb_ctl_bad.yaml"));
 }
 

@@ -13,6 +13,9 @@ predictor: gh
 calibration: bilinear
 controllers: {yellow: proportional, blue: fuzzy}
 keeper_controllers: {yellow: fuzzy, blue: proportional}
+gains: {k_d: 0.9, k_a: 0.13, k_a_turn: 0.25, creep_speed_cmps: 4.5, creep_gain_per_s: 1.5,
+        arrive_radius_cm: 1.25, near_band_cm: 0.1}
+arrival: {rule: controller, radius_cm: 2.5, heading_tol_deg: 3.5}
 referee: {enabled: true, two_halves: false, switch_sides_at_half: true, stuck_s: 4.5}
 camera:
   noise_sigma: 3.5

@@ -133,6 +133,7 @@ std::vector<std::string> OtherValues(const std::string& text) {
   add(ChoiceTable<match::PredictorKind>::kNames);
   add(ChoiceTable<match::CalibModel>::kNames);
   add(ChoiceTable<TeamColor>::kNames);
+  add(ChoiceTable<controller::ArrivalRule>::kNames);
   for (int i = 0; i < kNumRobots; ++i) out.push_back(RobotName(RobotAt(i)));
   out.insert(out.end(), {"kickoff", "placed"});
   out.erase(std::remove(out.begin(), out.end(), text), out.end());

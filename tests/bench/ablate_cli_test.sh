@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# `ablate` from the command line: two shards merged with `merge --design` give the
+# report of one run; --resume plays nothing more; a forest plot is written; a half-merged
+# design exits 3 and names what is missing; a bad design exits 2 with file:line and
+# leaves no output. Usage: ablate_cli_test.sh SOCCERBENCH
+set -euo pipefail
+bin="$1"
+dir="$(mktemp -d)"
+trap 'rm -rf "$dir"' EXIT
+cat > "$dir/d.yaml" <<'YAML'
+matches: 4
+duration_s: 3
+seed: 5
+factors:
+  motion: [proportional, fuzzy]
+  latency_ms: [35, 70]
+YAML
+"$bin" ablate "$dir/d.yaml" --jobs 2 --json --out "$dir/one" --plot "$dir/forest.png" > "$dir/one.json"
+test -s "$dir/forest.png"
+test "$(ls "$dir/one" | grep -c '^cell-0[0-3].jsonl$')" -eq 4
+"$bin" ablate "$dir/d.yaml" --shard 0/2 --out "$dir/sh" > /dev/null
+"$bin" ablate "$dir/d.yaml" --shard 1/2 --out "$dir/sh" > /dev/null
+"$bin" merge --design "$dir/d.yaml" "$dir/sh" --json > "$dir/merged.json"
+python3 - "$dir/one.json" "$dir/merged.json" <<'PY'
+import json, sys
+a, b = (json.load(open(p)) for p in sys.argv[1:3])
+for c in b["cells"]:
+    assert c.pop("missing") == 0, c
+assert a["cells"] == b["cells"], "cells differ"
+assert a["effects"] == b["effects"] and a["interactions"] == b["interactions"], "effects differ"
+assert len(a["cells"]) == 4 and len(a["effects"]) == 2 and len(a["interactions"]) == 1
+for e in a["effects"]:
+    assert e["ci95"][0] <= e["mean"] <= e["ci95"][1], e
+PY
+# Resuming a finished run plays nothing and reports the same.
+"$bin" ablate "$dir/d.yaml" --json --out "$dir/one" --resume > "$dir/again.json"
+cmp "$dir/one.json" "$dir/again.json"
+# Half of the shards: exit 3, the missing matches named.
+set +e
+"$bin" merge --design "$dir/d.yaml" "$dir"/sh/cell-0*.shard-0of2.jsonl --json > "$dir/half.json" 2> "$dir/half.err"
+rc=$?
+set -e
+test "$rc" -eq 3
+grep -q "matches of the design are missing" "$dir/half.err"
+# A bad design: exit 2, file:line:key, no output folder.
+printf 'factors:\n  motion: [fuzzy, proportional]\n  fuzzy_backward: [true, false]\n' > "$dir/bad.yaml"
+set +e
+"$bin" ablate "$dir/bad.yaml" --out "$dir/bad_out" 2> "$dir/bad.err"
+rc=$?
+set -e
+test "$rc" -eq 2
+grep -q "bad.yaml:3: factors.fuzzy_backward: does not apply" "$dir/bad.err"
+test ! -e "$dir/bad_out"
+echo "ablate cli: ok"
