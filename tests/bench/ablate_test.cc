@@ -29,8 +29,8 @@ class AblateTest : public ::testing::Test {
     return p;
   }
   io::AblationDesign Design(const std::string& factors, int matches = 4) {
-    return io::LoadAblationDesign(Write("d.yaml", "matches: " + std::to_string(matches) +
-                                                      "\nduration_s: 4\nfactors:\n" + factors));
+    return io::LoadAblationDesign(Write(
+        "d.yaml", "matches: " + std::to_string(matches) + "\nduration_s: 4\nfactors:\n" + factors));
   }
   std::filesystem::path dir_;
 };
@@ -83,7 +83,7 @@ cells:
   // period: only the pair at latency 70 differs in it alone (cell 2 - cell 1: +1, -1).
   EXPECT_NEAR(j["effects"][1]["mean"].get<double>(), 0.0, 1e-12);
   EXPECT_EQ(j["effects"][1]["cell_pairs"], 1);
-  EXPECT_EQ(j["interactions"], nullptr);        // not a full factorial
+  EXPECT_EQ(j["interactions"], nullptr);  // not a full factorial
   const io::AblationDesign lone = io::LoadAblationDesign(Write("lone.yaml", R"(
 factors:
   latency_ms: [35, 70]
@@ -112,7 +112,8 @@ TEST_F(AblateTest, EveryCellPlaysTheSameSeedsAndItsReportCountsItsGoals) {
   }
   // The cells differ (latency changes the play) but share seeds: common random numbers.
   bool differ = false;
-  for (std::size_t i = 0; i < 4; ++i) differ = differ || cells[0][i].final_hash != cells[1][i].final_hash;
+  for (std::size_t i = 0; i < 4; ++i)
+    differ = differ || cells[0][i].final_hash != cells[1][i].final_hash;
   EXPECT_TRUE(differ);
   const nlohmann::ordered_json r = AblationReport(a.design, cells);
   for (std::size_t k = 0; k < 2; ++k) {
