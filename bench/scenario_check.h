@@ -4,13 +4,16 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "bench/stats.h"
 #include "common/field.h"
+#include "common/stats.h"
 #include "match/metrics.h"
 #include "match/observer.h"
 #include "match/result.h"
@@ -33,7 +36,7 @@ class ScenarioProbe : public match::MatchObserver {
   /// Restarts (free balls are counted).
   void OnRestart(double time_s, bool kickoff) override;
 
-  /// First time each reach expectation held (same order), if ever.
+  /// First time each reach expectation held (same order), if ever (also after its limit).
   const std::vector<std::optional<double>>& reach_times() const { return reach_times_; }
   /// Time of the first free ball, if any.
   std::optional<double> first_free_ball_s() const { return free_ball_s_; }
@@ -66,18 +69,12 @@ class ScenarioProbe : public match::MatchObserver {
   int occluded_measured() const { return occluded_measured_; }
   /// Of occluded frames, those the predictor did not coast.
   int occluded_not_coasting() const { return occluded_not_coasting_; }
-  /// Wheel commands issued beyond the top wheel speed (or not finite).
-  int commands_over_limit() const { return over_limit_; }
-  /// The largest wheel command issued (|m/s|).
-  double max_command_mps() const { return max_cmd_; }
+  /// The ball estimate's error against the truth in each frame the predictor coasted (mm).
+  const std::vector<double>& coasting_errors_mm() const { return coasting_err_mm_; }
   /// Robots removed (faults), and frames one was on the pitch or seen after removal.
   int robots_removed() const { return removed_; }
   /// Frames a removed robot was still active or measured after its removal frame.
   int removed_seen_frames() const { return removed_seen_; }
-  /// Robot-frames of wheel slip.
-  int slip_frames() const { return slip_frames_; }
-  /// Frames with a latency spike.
-  int latency_spike_frames() const { return spike_frames_; }
   /// Robots whose battery went out.
   int batteries_out() const { return batteries_out_; }
   /// The farthest any of them got from where it was when its battery went out (m).
@@ -101,33 +98,36 @@ class ScenarioProbe : public match::MatchObserver {
   int worst_reacquire_ = 0;
   bool in_gap_ = false;
   int gaps_ = 0, camera_steps_ = 0, coasting_ = 0, occluded_ = 0, occluded_measured_ = 0,
-      occluded_not_coasting_ = 0, over_limit_ = 0, removed_ = 0, removed_seen_ = 0,
-      slip_frames_ = 0, spike_frames_ = 0;
-  double max_cmd_ = 0.0;
+      occluded_not_coasting_ = 0, removed_ = 0, removed_seen_ = 0;
+  std::vector<double> coasting_err_mm_;
   std::array<bool, kNumRobots> removed_at_{};
   std::array<std::optional<Vec2>, kNumRobots> battery_at_{};
   int batteries_out_ = 0;
   double battery_moved_m_ = 0.0;
 };
 
-/// One check's outcome.
+/// One check's outcome in one match.
 struct CheckOutcome {
-  std::string name;      ///< e.g. "goal_within_s"
-  bool passed = false;   ///< met
-  std::string measured;  ///< what was measured, human-readable
+  std::string name;             ///< e.g. "goal_within_s"
+  bool passed = false;          ///< met
+  std::string measured;         ///< what was measured, human-readable
+  std::optional<double> value;  ///< the figure compared with the limit, when there was one
+  std::string unit;             ///< of `value` ("s", "mm", "frames", ...)
 };
 
-/// A scenario's outcome.
+/// A scenario's outcome in one match (one seed).
 struct ScenarioOutcome {
   std::string name;                                                  ///< scenario name
   match::ControllerKind controller = match::ControllerKind::kFuzzy;  ///< the test team's controller
   std::vector<CheckOutcome> checks;                                  ///< every check
-  bool expectations_met = false;                                     ///< all checks passed
-  bool expected_failure = false;  ///< the controller is in expect_fail_with
-  bool passed = false;            ///< met (or, for an expected failure, not met)
+  bool expectations_met = false;  ///< every check but the invariant passed
+  bool expected_failure = false;  ///< expect_fail_with names checks for this controller
+  /// The invariant held, the checks expect_fail_with names for this controller failed and
+  /// every other check passed.
+  bool passed = false;
 };
 
-/// Evaluates the checks on a finished match.
+/// Evaluates the checks on a finished match (one seed; min_rate applies over seeds only).
 ScenarioOutcome Evaluate(const Scenario& s, const MatchResult& r, const ScenarioProbe& probe);
 
 /// The checks as a JSON array of {"check", "passed", "measured"} (json or ordered_json).
@@ -142,5 +142,107 @@ Json ChecksJson(const ScenarioOutcome& o) {
 
 /// The checks as text: one indented "ok   name: measured" or "FAIL ..." line each.
 std::string ChecksText(const ScenarioOutcome& o);
+
+/// One check counted over a scenario's seeds.
+struct CheckRate {
+  std::string name;                ///< e.g. "goal_within_s"
+  int passes = 0;                  ///< seeds in which it held
+  int seeds = 0;                   ///< seeds run
+  Interval wilson;                 ///< passes / seeds with its 95 % Wilson interval
+  std::optional<double> min_rate;  ///< the file's min_rate (none: every seed must pass)
+  /// The pass rule: with a min_rate, the Wilson 95 % lower bound of passes / seeds is at
+  /// least min_rate; without one, it held in every seed.
+  bool met = false;
+  bool must_fail = false;                   ///< expect_fail_with names it for this controller
+  bool as_expected = false;                 ///< met, or not met when it must fail
+  std::vector<std::uint64_t> failed_seeds;  ///< match seeds in which it did not hold
+  std::vector<double> values;               ///< the figure of each seed that had one
+  std::string unit;                         ///< of `values`
+  std::string first_measured;               ///< seed 0's measurement, human-readable
+  std::string failed_measured;              ///< the first failing seed's, if any
+};
+
+/// A scenario's outcome over its seeds.
+struct ScenarioRates {
+  std::string name;                                                  ///< scenario name
+  match::ControllerKind controller = match::ControllerKind::kFuzzy;  ///< the test team's controller
+  int seeds = 0;                                                     ///< seeds run
+  std::vector<CheckRate> checks;        ///< every check, in the scenario's order
+  bool expected_failure = false;        ///< expect_fail_with names checks for this controller
+  bool invariants_checked = false;      ///< --check-invariants ran
+  long invariant_violations = 0;        ///< violations over every seed
+  std::vector<std::string> violations;  ///< the first few, "seed N: t=...: what"
+  bool passed = false;                  ///< every check as expected and no invariant violated
+};
+
+/// Counts per-seed outcomes of one scenario and one controller.
+class ScenarioTally {
+ public:
+  /// For scenario `s` played with `controller` (the test team's).
+  ScenarioTally(const Scenario& s, match::ControllerKind controller);
+  /// One seed's outcome (checks in the order of match::CheckNames).
+  void Add(std::uint64_t seed, const ScenarioOutcome& o);
+  /// One seed's --check-invariants result: `count` violations, the first ones `first`.
+  void AddViolations(std::uint64_t seed, long count, const std::vector<std::string>& first);
+  /// The rates and the verdict over the seeds added so far.
+  ScenarioRates Finish() const;
+
+ private:
+  const Scenario* s_;
+  match::ControllerKind controller_;
+  std::vector<CheckRate> checks_;
+  int seeds_ = 0;
+  bool invariants_checked_ = false;
+  long violations_ = 0;
+  std::vector<std::string> first_violations_;
+};
+
+/// Median, p95 and max of a check's figures over the seeds, e.g. "median 3.1 s, p95 3.9 s,
+/// max 4.0 s (none in 2 seeds)"; "" when no seed had one.
+std::string ValuesText(const CheckRate& c);
+
+/// The rates as text: a verdict line, then one indented line per check.
+std::string RatesText(const ScenarioRates& r, const std::string& mode);
+
+/// The rates as JSON: "seeds", "passed", "expected_failure", per check "check", "passed"
+/// (as expected), "met", "must_fail", "successes", "seeds", "rate", "wilson95" [lo, hi],
+/// "min_rate" (null: every seed), "failed_seeds", "values" {median, p95, max, missing},
+/// "measured"; and "invariants" when checked.
+template <typename Json>
+Json RatesJson(const ScenarioRates& r) {
+  Json checks = Json::array();
+  for (const CheckRate& c : r.checks) {
+    Json values = nullptr;
+    if (!c.values.empty()) {
+      values = {{"median", Quantile(c.values, 0.5)},
+                {"p95", Quantile(c.values, 0.95)},
+                {"max", *std::max_element(c.values.begin(), c.values.end())},
+                {"unit", c.unit},
+                {"missing", c.seeds - static_cast<int>(c.values.size())}};
+    }
+    Json min = nullptr;
+    if (c.min_rate) min = *c.min_rate;
+    checks.push_back({{"check", c.name},
+                      {"passed", c.as_expected},
+                      {"met", c.met},
+                      {"must_fail", c.must_fail},
+                      {"successes", c.passes},
+                      {"seeds", c.seeds},
+                      {"rate", c.wilson.estimate},
+                      {"wilson95", {c.wilson.lo, c.wilson.hi}},
+                      {"min_rate", min},
+                      {"failed_seeds", c.failed_seeds},
+                      {"values", values},
+                      {"measured", c.first_measured}});
+  }
+  Json out = {{"seeds", r.seeds},
+              {"passed", r.passed},
+              {"expected_failure", r.expected_failure},
+              {"checks", checks}};
+  if (r.invariants_checked) {
+    out["invariants"] = {{"violations", r.invariant_violations}, {"first", r.violations}};
+  }
+  return out;
+}
 
 }  // namespace sb::bench

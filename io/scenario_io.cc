@@ -1,5 +1,6 @@
 #include "io/scenario_io.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -237,7 +238,21 @@ Pose2 PoseFromDegrees(const std::vector<double>& v) {
   return {v[0], v[1], v.size() > 2 ? WrapAngle(DegToRad(v[2])) : 0.0};
 }
 
-void ReadExpectations(StrictMap& e, TeamColor test_team, Expectations* x) {
+// Expectation keys that could not fail, and where what they showed is tested now.
+constexpr std::pair<const char*, const char*> kRetiredChecks[] = {
+    {"slip_frames_above",
+     "removed: it only showed that the slip injector ran (tests/match/faults_test.cc tests it)"},
+    {"latency_spike_frames_above",
+     "removed: it only showed that the spike injector ran (tests/match/faults_test.cc tests it)"},
+    {"wheel_commands_within_limits",
+     "removed: the controllers saturate by construction; `soccerbench scenario "
+     "--check-invariants` checks every wheel command"},
+};
+
+void ReadExpectations(StrictMap& e, TeamColor test_team, Mode mode, Expectations* x) {
+  for (const auto& [key, why] : kRetiredChecks) {
+    if (e.Has(key)) e.Fail(e.Raw(key), key, why);
+  }
   if (e.Has("goal_within_s")) x->goal_within = ReadTeamWithin(e, "goal_within_s", test_team);
   if (e.Has("shot_within_s")) x->shot_within = ReadTeamWithin(e, "shot_within_s", test_team);
   if (e.Has("touch_within_s")) x->touch_within = ReadTeamWithin(e, "touch_within_s", test_team);
@@ -253,23 +268,32 @@ void ReadExpectations(StrictMap& e, TeamColor test_team, Expectations* x) {
   GetOptional(e, "free_ball_within_s", &x->free_ball_within_s, 0.0, 1e5);
   GetOptional(e, "robot_contact_within_s", &x->robot_contact_within_s, 1e-3, 1e5);
   GetOptional(e, "robot_overlap_mm_below", &x->robot_overlap_mm_below, 0.0, 100.0);
+  // In truth mode a gap's end always brings the measurement back and an occluder always
+  // withholds it: these two checks could not fail there.
+  const bool truth = mode == Mode::kTruth;
   if (e.Has("reacquire_within_frames")) {
+    if (truth) {
+      e.Fail(e.Raw("reacquire_within_frames"), "reacquire_within_frames",
+             "cannot fail in truth mode (the first frame after a gap measures the ball); use "
+             "mode: vision, or coasting_error_mm_p95_below for the predictor");
+    }
     int n = 0;
     GetChecked(e, "reacquire_within_frames", &n, 0, 100000);
     x->reacquire_within_frames = n;
   }
-  GetOptional(e, "battery_out_moves_below_m", &x->battery_out_moves_below_m, 0.0, 10.0);
-  for (const auto& [key, out] :
-       {std::pair{"coasting_frames_above", &x->coasting_frames_above},
-        std::pair{"slip_frames_above", &x->slip_frames_above},
-        std::pair{"latency_spike_frames_above", &x->latency_spike_frames_above}}) {
-    if (!e.Has(key)) continue;
-    int n = 0;
-    GetChecked(e, key, &n, 0, 100000000);
-    *out = n;
+  if (e.Has("coasts_while_occluded") && truth) {
+    e.Fail(e.Raw("coasts_while_occluded"), "coasts_while_occluded",
+           "cannot fail in truth mode (the occluder withholds the measurement by construction: "
+           "tests/match/faults_test.cc); use mode: vision, or coasting_error_mm_p95_below");
   }
+  GetOptional(e, "battery_out_moves_below_m", &x->battery_out_moves_below_m, 0.0, 10.0);
+  if (e.Has("coasting_frames_above")) {
+    int n = 0;
+    GetChecked(e, "coasting_frames_above", &n, 0, 100000000);
+    x->coasting_frames_above = n;
+  }
+  GetOptional(e, "coasting_error_mm_p95_below", &x->coasting_error_mm_p95_below, 0.0, 1e5);
   e.Get("coasts_while_occluded", &x->coasts_while_occluded);
-  e.Get("wheel_commands_within_limits", &x->wheel_commands_within_limits);
   e.Get("removed_robots_gone", &x->removed_robots_gone);
   e.Get("robots_stay_inside", &x->robots_stay_inside);
   const bool has_reach = e.Has("robot_reaches_pose_within_s");
@@ -305,6 +329,110 @@ void ReadExpectations(StrictMap& e, TeamColor test_team, Expectations* x) {
   e.Finish();
 }
 
+// The most seeds a scenario may run (a bound on its run time, not a statistical limit).
+constexpr int kMaxSeeds = 10000;
+
+// The Wilson 95 % lower bound of n passes in n seeds, n / (n + z^2): the most a min_rate
+// can ask of `seeds: n` (equal to bench::Wilson(n, n).lo: tests/io/scenario_io_test.cc).
+double AllPassLowerBound(int n) {
+  constexpr double kZ = 1.959963984540054;  // the normal 97.5 % quantile
+  return n / (n + kZ * kZ);
+}
+
+// "a, b, c": the checks of a scenario that min_rate and expect_fail_with may name.
+std::string NameableChecks(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) {
+    if (n == match::kInvariantCheck) continue;
+    out += (out.empty() ? "" : ", ") + n;
+  }
+  return out.empty() ? "it has none" : "its checks: " + out;
+}
+
+// A check name in min_rate or expect_fail_with: one of the scenario's checks, not the
+// invariant (it holds in every seed whatever the controller).
+void CheckName(const StrictMap& m, const YAML::Node& at, const std::string& key,
+               const std::string& name, const std::vector<std::string>& names) {
+  if (name == match::kInvariantCheck) {
+    m.Fail(at, key,
+           std::string(match::kInvariantCheck) +
+               " is an invariant: it must hold in every seed whatever the controller");
+  }
+  if (std::find(names.begin(), names.end(), name) == names.end()) {
+    m.Fail(at, key,
+           "'" + name + "' is not a check of this scenario (" + NameableChecks(names) + ")");
+  }
+}
+
+// min_rate: {check: least Wilson 95 % lower bound of passes / seeds}, each in (0, 1] and
+// reachable with the scenario's seeds.
+void ReadMinRate(StrictMap& m, Scenario* s) {
+  StrictMap r = m.Child("min_rate");
+  const std::vector<std::string> names = match::CheckNames(s->expect);
+  const double most = AllPassLowerBound(s->seeds);
+  for (const std::string& key : r.Keys()) {
+    const YAML::Node v = r.Raw(key);
+    CheckName(r, v, key, key, names);
+    double min = 0.0;
+    try {
+      min = v.as<double>();
+    } catch (const YAML::Exception&) {
+      r.Fail(v, key, "expected a rate in (0, 1]");
+    }
+    if (!(min > 0.0 && min <= 1.0)) {
+      r.Fail(v, key, "must be in (0, 1] (a min of 0 passes by construction)");
+    }
+    if (min > most) {
+      std::ostringstream msg;
+      msg.precision(3);
+      msg << "cannot pass with seeds: " << s->seeds << " (" << s->seeds << " of " << s->seeds
+          << " give a Wilson 95 % lower bound of " << most << "); ";
+      if (min < 1.0) {
+        constexpr double kZ2 = 1.959963984540054 * 1.959963984540054;
+        msg << "needs seeds: " << static_cast<int>(std::ceil(min * kZ2 / (1.0 - min) - 1e-9))
+            << " or more";
+      } else {
+        msg << "no number of seeds shows a rate of 1: leave the check out of min_rate to "
+               "require every seed";
+      }
+      r.Fail(v, key, msg.str());
+    }
+    s->min_rate[key] = min;
+  }
+  r.Finish();
+}
+
+// expect_fail_with: {controller: [check, ...]}, the checks that must fail with it.
+void ReadExpectFailWith(StrictMap& m, Scenario* s) {
+  if (!m.Has("expect_fail_with")) return;
+  const YAML::Node f = m.Raw("expect_fail_with");
+  if (!f.IsMap()) {
+    m.Fail(f, "expect_fail_with",
+           "expected {controller: [check, ...]}: the checks that must fail with that "
+           "controller, e.g. {proportional: [goal_within_s]}");
+  }
+  StrictMap c(f, m.file(), "expect_fail_with");
+  const std::vector<std::string> names = match::CheckNames(s->expect);
+  for (const std::string& key : c.Keys()) {
+    const YAML::Node list = c.Raw(key);
+    const auto kind = TryParseChoice<ControllerKind>(key);
+    if (!kind) c.Fail(list, key, "'" + key + "' is not " + ChoiceList<ControllerKind>());
+    if (!list.IsSequence() || list.size() == 0) {
+      c.Fail(list, key, "expected a non-empty list of the checks that must fail");
+    }
+    std::vector<std::string>& out = s->expect_fail_with[*kind];
+    for (const auto& item : list) {
+      const std::string name = item.IsScalar() ? item.Scalar() : "";
+      CheckName(c, item, key, name, names);
+      if (std::find(out.begin(), out.end(), name) != out.end()) {
+        c.Fail(item, key, "'" + name + "' is listed twice");
+      }
+      out.push_back(name);
+    }
+  }
+  c.Finish();
+}
+
 Scenario ParseNode(const YAML::Node& root, const std::string& file, bool allow_expect,
                    const MatchOptions& base = MatchOptions{}) {
   StrictMap m(root, file);
@@ -329,21 +457,11 @@ Scenario ParseNode(const YAML::Node& root, const std::string& file, bool allow_e
   m.GetChoice("test_team", &s.test_team);
   ReadMatchOptions(m, &s.options);
   if (allow_expect) {
+    GetChecked(m, "seeds", &s.seeds, 1, kMaxSeeds);
     StrictMap e = m.Child("expect");
-    ReadExpectations(e, s.test_team, &s.expect);
-    const bool has_fail = m.Has("expect_fail_with");
-    const YAML::Node f = m.Raw("expect_fail_with");
-    if (has_fail) {
-      if (!f.IsSequence()) m.Fail(f, "expect_fail_with", "expected a list of controllers");
-      for (const auto& c : f) {
-        const std::string n = c.IsScalar() ? c.as<std::string>() : "";
-        const auto kind = TryParseChoice<ControllerKind>(n);
-        if (!kind) {
-          m.Fail(c, "expect_fail_with", "'" + n + "' is not " + ChoiceList<ControllerKind>());
-        }
-        s.expect_fail_with.push_back(*kind);
-      }
-    }
+    ReadExpectations(e, s.test_team, s.options.mode, &s.expect);
+    ReadMinRate(m, &s);
+    ReadExpectFailWith(m, &s);
   }
   m.Finish();
   try {

@@ -4,6 +4,7 @@
 // checked by bench/scenario_check.h.
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -43,9 +44,10 @@ struct Expectations {
   std::vector<PoseWithin> reach;                 ///< robot_reaches_pose_within_s
   std::optional<double> robot_contact_within_s;  ///< two robots touch (within 2 mm) by then
   std::optional<double> robot_overlap_mm_below;  ///< robot bodies never overlap this much
-  /// Faults: after every injected drop burst or occlusion the ball is measured again within
-  /// this many frames (0 = the first frame after it), and within this many frames of a light
-  /// step or camera bump (0 = in the frame of the step); fails when none happened.
+  /// Vision faults: after every injected drop burst or occlusion the ball is measured again
+  /// within this many frames (0 = the first frame after it), and within this many frames of
+  /// a light step or camera bump (0 = in the frame of the step); fails when none happened.
+  /// Refused in truth mode, where the first frame after a gap always measures the ball.
   std::optional<int> reacquire_within_frames;
   /// Faults: each robot whose battery went out moves less than this from where it was
   /// then, to the end; fails when no battery went out.
@@ -53,31 +55,51 @@ struct Expectations {
   /// Faults: the ball predictor coasted (ran without a measurement) more than this many
   /// frames over the match.
   std::optional<int> coasting_frames_above;
-  /// Faults: in every frame the ball was under an injected occluder it was not measured and
-  /// the predictor coasted; fails when the ball was never occluded.
+  /// Faults: the p95 of the predictor's ball error (estimate against the truth) over the
+  /// frames it coasted is below this (mm); fails when it never coasted.
+  std::optional<double> coasting_error_mm_p95_below;
+  /// Vision faults: in every frame the ball was under an injected occluder it was not
+  /// measured and the predictor coasted; fails when the ball was never occluded. Refused in
+  /// truth mode, where the occluder withholds the measurement by construction.
   bool coasts_while_occluded = false;
-  /// Every wheel command issued is finite and within the robot's top wheel speed.
-  bool wheel_commands_within_limits = false;
   /// Faults: each removed robot is off the pitch and unseen from the frame after its
   /// removal time; fails when no robot was removed.
   bool removed_robots_gone = false;
-  std::optional<int> slip_frames_above;  ///< faults: robot-frames of wheel slip, more than
-  std::optional<int>
-      latency_spike_frames_above;  ///< faults: frames with a latency spike, more than
   bool robots_stay_inside = true;  ///< invariant: every robot on the pitch (sim::InsidePitch)
 };
+
+/// The check that is an invariant: it must hold in every seed whatever the controller, so
+/// it takes no min_rate and cannot be named in expect_fail_with.
+inline constexpr const char* kInvariantCheck = "robots_stay_inside";
+
+/// The names of the checks `e` sets, in the order they are evaluated (one per reach
+/// expectation: "robot_reaches_pose_within_s", or ".1", ".2", ... after it when several).
+std::vector<std::string> CheckNames(const Expectations& e);
 
 /// A loaded scenario.
 struct Scenario {
   std::string file;                          ///< source file
   std::string name;                          ///< name (defaults to the file stem)
   std::string description;                   ///< free text
-  std::uint64_t seed = 1;                    ///< match seed
+  std::uint64_t seed = 1;                    ///< base seed: the match seed of seed 0
+  int seeds = 1;                             ///< matches run, one per derived seed
   TeamColor test_team = TeamColor::kYellow;  ///< the team --controller applies to
   MatchOptions options;                      ///< match options (truth mode by default in scenarios)
   Expectations expect;                       ///< checks
-  std::vector<ControllerKind> expect_fail_with;  ///< controllers expected to fail the checks
+  /// Per check name: the least Wilson 95 % lower bound of passes / seeds it needs. A check
+  /// not listed must pass in every seed.
+  std::map<std::string, double> min_rate;
+  /// Per controller of the test team: the checks that must fail with it (and only those).
+  std::map<ControllerKind, std::vector<std::string>> expect_fail_with;
 };
+
+/// The sub-stream of common/rng.h's Derive() that scenario seeds k >= 1 come from.
+inline constexpr std::uint64_t kScenarioSeedStream = 0x7363656e6172ull;  // "scenar"
+
+/// The match seed of seed `k` (0 <= k < seeds) of a scenario with base seed `seed`: the
+/// base seed itself for k = 0 (so `seeds: 1` plays the match of `seed:`), else
+/// Derive(seed, kScenarioSeedStream + k) (common/rng.h).
+std::uint64_t ScenarioSeed(std::uint64_t seed, int k);
 
 /// Sets the motion controller of the scenario's test team (and its goto robots).
 void SetTestController(Scenario* s, ControllerKind controller);

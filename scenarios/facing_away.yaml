@@ -14,4 +14,4 @@ robots:
   - {robot: yellow1, pose: [0.15, 0.0, 0], goto: [-0.15, 0.0, 0]}
 expect:
   robot_reaches_pose_within_s: {robot: yellow1, pose: [-0.15, 0.0, 0], tol_m: 0.03, tol_deg: 30, s: 3.5}
-expect_fail_with: [proportional]
+expect_fail_with: {proportional: [robot_reaches_pose_within_s]}

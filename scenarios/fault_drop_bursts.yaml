@@ -11,4 +11,4 @@ robots:
   - {robot: yellow1, pose: [-0.30, 0.0, 0]}
 expect:
   goal_within_s: 9
-  reacquire_within_frames: 0
+  coasting_error_mm_p95_below: 80

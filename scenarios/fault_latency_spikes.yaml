@@ -11,6 +11,4 @@ ball: {pos: [0.25, -0.40], vel: [0.0, 0.50]}
 robots:
   - {robot: yellow1, pose: [-0.30, 0.0, 0]}
 expect:
-  latency_spike_frames_above: 0
-  wheel_commands_within_limits: true
   goal_within_s: 9

@@ -12,8 +12,5 @@ ball: {pos: [0.25, -0.40], vel: [0.0, 0.50]}
 robots:
   - {robot: yellow1, pose: [-0.30, 0.0, 0]}
 expect:
-  coasts_while_occluded: true
-  coasting_frames_above: 11
-  reacquire_within_frames: 0
-  wheel_commands_within_limits: true
+  coasting_error_mm_p95_below: 30
   goal_within_s: 9

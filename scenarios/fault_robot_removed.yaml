@@ -12,5 +12,4 @@ faults:
   remove_s: {yellow1: 0.2}
 expect:
   removed_robots_gone: true
-  wheel_commands_within_limits: true
   no_goal: true

@@ -12,4 +12,4 @@ robots:
   - {robot: yellow1, pose: [-0.10, 0.10, 0]}
 expect:
   goal_within_s: 7
-expect_fail_with: [fuzzy]
+expect_fail_with: {fuzzy: [goal_within_s]}

@@ -16,5 +16,4 @@ robots:
 expect:
   coasts_while_occluded: true
   reacquire_within_frames: 4
-  wheel_commands_within_limits: true
   goal_within_s: 9

@@ -1,12 +1,16 @@
-// `soccerbench scenario FILE...`: runs scenario files and checks their
-// expectations; exit 0 only when every scenario passes.
+// `soccerbench scenario FILE...`: runs scenario files over their seeds and checks their
+// expectations as rates; exit 0 only when every scenario passes.
+#include <chrono>
 #include <iostream>
 #include <memory>
 #include <optional>
 
 #include <nlohmann/json.hpp>
 
+#include "bench/invariants.h"
+#include "bench/parallel.h"
 #include "bench/scenario_check.h"
+#include "bench/stats.h"
 #include "io/files.h"
 #include "io/scenario_io.h"
 #include "match/match.h"
@@ -19,24 +23,67 @@ namespace {
 struct ScenarioArgs {
   std::vector<std::string> files;
   std::optional<match::ControllerKind> controller;
+  std::optional<int> seeds;
+  int jobs = 1;
   std::string plot_dir;
   bool json = false;
+  bool check_invariants = false;
 };
+
+// One seed's match, checked.
+struct SeedRun {
+  std::uint64_t seed = 0;
+  bench::ScenarioOutcome outcome;
+  int goals[2] = {0, 0};  // yellow, blue
+  long violations = 0;
+  std::vector<std::string> first_violations;
+  double wall_s = 0.0;
+};
+
+// --seeds N must still let every min_rate of the file pass (as the file's seeds: must).
+void CheckSeedsOverride(const match::Scenario& s, int seeds) {
+  const double most = bench::Wilson(seeds, seeds).lo;
+  for (const auto& [check, min] : s.min_rate) {
+    if (min > most + 1e-12) {
+      throw io::ConfigError("--seeds " + std::to_string(seeds) + ": " + s.file + "'s min_rate." +
+                            check + " " + std::to_string(min) + " cannot pass with " +
+                            std::to_string(seeds) + " seeds (Wilson 95 % lower bound of " +
+                            std::to_string(seeds) + "/" + std::to_string(seeds) + ": " +
+                            std::to_string(most) + ")");
+    }
+  }
+}
 
 }  // namespace
 
 void AddScenarioCommand(CLI::App& app, Handler* run) {
   auto args = std::make_shared<ScenarioArgs>();
-  CLI::App* c = app.add_subcommand("scenario", "Run scenario files and check their expectations");
+  CLI::App* c = app.add_subcommand(
+      "scenario",
+      "Run scenario files over their seeds and check their expectations. A check passes when it "
+      "holds in every seed, or, with a min_rate, when the Wilson 95 % lower bound of "
+      "passes/seeds is at least min_rate; a scenario passes when exactly the checks "
+      "expect_fail_with names for the controller fail (docs/notes/scenarios.md)");
   c->add_option("files", args->files, "scenario YAML files")->required();
   auto kind = std::make_shared<match::ControllerKind>(match::ControllerKind::kFuzzy);
   auto* o_ctl = AddChoiceOption(c, "--controller", kind.get(),
                                 "motion controller of the team under test (else the file's)");
+  auto seeds = std::make_shared<int>(1);
+  auto* o_seeds = c->add_option("--seeds", *seeds,
+                                "run N seeds instead of each file's `seeds:` (seed 0 is the "
+                                "file's `seed:`; to measure deadlines and rates)")
+                      ->check(Within(1, 10000));
+  c->add_option("--jobs", args->jobs, "seeds run at once (default 1)")->check(Within(1, 256));
+  c->add_flag("--check-invariants", args->check_invariants,
+              "also check finiteness, containment, overlaps, wheel limits, score and vision ids "
+              "every frame of every seed (bench/invariants.h); a violation fails the scenario");
   c->add_flag("--json", args->json, "print a JSON array of outcomes");
-  c->add_option("--plot", args->plot_dir, "write DIR/<scenario>.<controller>.png orbit plots")
+  c->add_option("--plot", args->plot_dir,
+                "write DIR/<scenario>.<controller>.png orbit plots (of seed 0)")
       ->check(CLI::ExistingDirectory);
   c->callback([=] {
     if (o_ctl->count()) args->controller = *kind;
+    if (o_seeds->count()) args->seeds = *seeds;
     *run = [=]() -> int {
       // Every file is loaded (and every bad one reported) before any is run.
       std::vector<match::Scenario> scenarios;
@@ -44,6 +91,10 @@ void AddScenarioCommand(CLI::App& app, Handler* run) {
       for (const std::string& file : args->files) {
         try {
           scenarios.push_back(io::LoadScenario(file));
+          if (args->seeds) {
+            CheckSeedsOverride(scenarios.back(), *args->seeds);
+            scenarios.back().seeds = *args->seeds;
+          }
         } catch (const io::ConfigError& e) {
           std::cerr << "soccerbench: " << e.what() << "\n";
           ++bad;
@@ -63,42 +114,76 @@ void AddScenarioCommand(CLI::App& app, Handler* run) {
         }
       }
       bool all = true;
-      nlohmann::json out = nlohmann::json::array();
+      nlohmann::ordered_json out = nlohmann::ordered_json::array();
       for (match::Scenario& s : scenarios) {
-        const std::string& file = s.file;
         if (args->controller) match::SetTestController(&s, *args->controller);
         const match::MatchConfig cfg = match::BuildMatchConfig(s.options);
-        bench::ScenarioProbe probe(s.expect, cfg.sim.field, cfg.sim.robot);
+        const match::ControllerKind controller = s.test_team == TeamColor::kYellow
+                                                     ? s.options.yellow_controller
+                                                     : s.options.blue_controller;
+        const std::string ctl = ChoiceName(controller);
         report::TrajectoryRecorder traj;
-        match::ObserverList observers;
-        observers.Add(&probe);
-        if (!args->plot_dir.empty()) observers.Add(&traj);
-        const match::MatchResult r = match::RunMatch(cfg, s.seed, &observers);
-        const bench::ScenarioOutcome o = bench::Evaluate(s, r, probe);
-        const std::string ctl = ChoiceName(o.controller);
-        if (!args->plot_dir.empty()) {
-          io::WriteImage(args->plot_dir + "/" + o.name + "." + ctl + ".png",
-                         report::DrawOrbitPlot(traj, cfg.sim.field, cfg.sim.robot, cfg.sim.ball,
-                                               o.name + " [" + ctl + "]"));
+        auto play = [&](int k) {
+          SeedRun run;
+          run.seed = match::ScenarioSeed(s.seed, k);
+          bench::ScenarioProbe probe(s.expect, cfg.sim.field, cfg.sim.robot);
+          std::optional<bench::InvariantChecker> check;
+          match::ObserverList observers;
+          observers.Add(&probe);
+          if (args->check_invariants) observers.Add(&check.emplace(cfg.sim));
+          if (k == 0 && !args->plot_dir.empty()) observers.Add(&traj);
+          const auto t0 = std::chrono::steady_clock::now();
+          const match::MatchResult r = match::RunMatch(cfg, run.seed, &observers);
+          run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+          run.outcome = bench::Evaluate(s, r, probe);
+          run.goals[0] = r.home.color == TeamColor::kYellow ? r.home.goals : r.away.goals;
+          run.goals[1] = r.home.color == TeamColor::kYellow ? r.away.goals : r.home.goals;
+          if (check) {
+            run.violations = check->count();
+            run.first_violations = check->violations();
+          }
+          return run;
+        };
+        const std::vector<SeedRun> runs =
+            bench::RunParallel<SeedRun>(s.seeds, args->jobs, play, [](int, const SeedRun&) {});
+        // Tallied in seed order, whatever order the workers finished in.
+        bench::ScenarioTally tally(s, controller);
+        double wall_s = 0.0;
+        for (const SeedRun& run : runs) {
+          tally.Add(run.seed, run.outcome);
+          if (args->check_invariants) {
+            tally.AddViolations(run.seed, run.violations, run.first_violations);
+          }
+          wall_s += run.wall_s;
         }
-        all = all && o.passed;
+        const bench::ScenarioRates rates = tally.Finish();
+        if (!args->plot_dir.empty()) {
+          io::WriteImage(args->plot_dir + "/" + s.name + "." + ctl + ".png",
+                         report::DrawOrbitPlot(traj, cfg.sim.field, cfg.sim.robot, cfg.sim.ball,
+                                               s.name + " [" + ctl + "]"));
+        }
+        all = all && rates.passed;
         if (args->json) {
-          out.push_back({{"scenario", o.name},
-                         {"file", file},
-                         {"controller", ctl},
-                         {"passed", o.passed},
-                         {"expected_failure", o.expected_failure},
-                         {"expectations_met", o.expectations_met},
-                         {"checks", bench::ChecksJson<nlohmann::json>(o)},
-                         {"score", {{"yellow", r.home.goals}, {"blue", r.away.goals}}},
-                         {"timing", {{"wall_s", r.timing.wall_s}}}});
+          nlohmann::ordered_json j = {{"scenario", s.name},
+                                      {"file", s.file},
+                                      {"controller", ctl},
+                                      {"mode", ChoiceName(s.options.mode)}};
+          j.update(bench::RatesJson<nlohmann::ordered_json>(rates));
+          nlohmann::ordered_json per_seed = nlohmann::ordered_json::array();
+          for (const SeedRun& run : runs) {
+            std::vector<std::string> failed;
+            for (const auto& ch : run.outcome.checks) {
+              if (!ch.passed) failed.push_back(ch.name);
+            }
+            per_seed.push_back({{"seed", run.seed},
+                                {"score", {{"yellow", run.goals[0]}, {"blue", run.goals[1]}}},
+                                {"failed", failed}});
+          }
+          j["runs"] = per_seed;
+          j["timing"] = {{"wall_s", wall_s}};
+          out.push_back(j);
         } else {
-          const char* verdict = o.expected_failure ? (o.passed ? "XFAIL" : "XPASS (unexpected)")
-                                                   : (o.passed ? "PASS" : "FAIL");
-          std::cout << verdict << "  " << o.name << " [" << ctl << ", "
-                    << ChoiceName(s.options.mode) << "]";
-          if (o.expected_failure) std::cout << "  (expected to fail with " << ctl << ")";
-          std::cout << "\n" << bench::ChecksText(o);
+          std::cout << bench::RatesText(rates, ChoiceName(s.options.mode));
         }
       }
       if (args->json) std::cout << out.dump(2) << "\n";

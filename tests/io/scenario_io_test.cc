@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <map>
 
 #include "common/angle.h"
 
@@ -42,7 +44,9 @@ expect:
   goal_within_s: 5
   no_goal_against: yellow
   robot_reaches_pose_within_s: {robot: blue0, pose: [0.6, 0.1, 0], tol_m: 0.03, tol_deg: 10, s: 3}
-expect_fail_with: [proportional]
+seeds: 40
+min_rate: {goal_within_s: 0.8}
+expect_fail_with: {proportional: [goal_within_s, robot_reaches_pose_within_s]}
 )",
                                    "s.yaml");
   EXPECT_EQ(s.name, "shot");
@@ -70,7 +74,11 @@ expect_fail_with: [proportional]
   EXPECT_EQ(s.expect.no_goal_against, TeamColor::kYellow);
   ASSERT_EQ(s.expect.reach.size(), 1u);
   EXPECT_NEAR(s.expect.reach[0].tol_rad, DegToRad(10.0), 1e-12);
-  EXPECT_EQ(s.expect_fail_with, std::vector<ControllerKind>{ControllerKind::kProportional});
+  EXPECT_EQ(s.seeds, 40);
+  EXPECT_EQ(s.min_rate, (std::map<std::string, double>{{"goal_within_s", 0.8}}));
+  ASSERT_EQ(s.expect_fail_with.size(), 1u);
+  EXPECT_EQ(s.expect_fail_with.at(ControllerKind::kProportional),
+            (std::vector<std::string>{"goal_within_s", "robot_reaches_pose_within_s"}));
 }
 
 TEST(ScenarioIoTest, UnknownKeysAndBadValuesNameFileLineAndKey) {
@@ -87,7 +95,6 @@ TEST(ScenarioIoTest, UnknownKeysAndBadValuesNameFileLineAndKey) {
   EXPECT_NE(ErrorOf("ball: {pos: [0, .nan]}\n").find("ball.pos"), std::string::npos);
   EXPECT_NE(ErrorOf("expect: {goal_within: 3}\n").find("expect.goal_within: unknown key"),
             std::string::npos);
-  EXPECT_NE(ErrorOf("expect_fail_with: [pid]\n").find("expect_fail_with"), std::string::npos);
   // Choices are named with every allowed value, from the one table of the enum.
   EXPECT_EQ(ErrorOf("predictor: ukf\n"), "s.yaml:1: predictor: 'ukf' is not kalman | gh");
   EXPECT_EQ(ErrorOf("controllers: {blue: pid}\n"),
@@ -97,12 +104,98 @@ TEST(ScenarioIoTest, UnknownKeysAndBadValuesNameFileLineAndKey) {
             std::string::npos);
 }
 
+// seeds, min_rate and expect_fail_with: bad values, unknown check names and rules that
+// could not fail (or not pass) are refused with the file, line and key.
+TEST(ScenarioIoTest, SeedsRatesAndExpectedFailuresAreCheckedWithTheirLine) {
+  const std::string e = "expect:\n  goal_within_s: 5\n  touch_within_s: 3\n";
+  EXPECT_EQ(ErrorOf("seeds: 0\n"), "s.yaml:1: seeds: must be in [1, 10000]");
+  EXPECT_EQ(ErrorOf("seeds: 2.5\n"), "s.yaml:1: seeds: has the wrong type");
+  EXPECT_EQ(ErrorOf("seeds: 20\n" + e + "min_rate:\n  goal_within_s: 1.5\n"),
+            "s.yaml:6: min_rate.goal_within_s: must be in (0, 1] (a min of 0 passes by "
+            "construction)");
+  EXPECT_EQ(ErrorOf("seeds: 20\n" + e + "min_rate: {goal_within_s: -0.1}\n"),
+            "s.yaml:5: min_rate.goal_within_s: must be in (0, 1] (a min of 0 passes by "
+            "construction)");
+  EXPECT_NE(ErrorOf("seeds: 20\n" + e + "min_rate: {goal_within_s: 0}\n").find("(0, 1]"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("seeds: 20\n" + e + "min_rate: {goal_within_s: .nan}\n")
+                .find("s.yaml:5: min_rate.goal_within_s: must be in (0, 1]"),
+            std::string::npos);
+  EXPECT_EQ(ErrorOf("seeds: 20\n" + e + "min_rate: {goal_within: 0.5}\n"),
+            "s.yaml:5: min_rate.goal_within: 'goal_within' is not a check of this scenario "
+            "(its checks: goal_within_s, touch_within_s)");
+  EXPECT_EQ(ErrorOf("seeds: 20\n" + e + "min_rate: {robots_stay_inside: 0.5}\n"),
+            "s.yaml:5: min_rate.robots_stay_inside: robots_stay_inside is an invariant: it "
+            "must hold in every seed whatever the controller");
+  // 10 of 10 seeds give a Wilson lower bound of 0.722: 0.9 needs 35 seeds; 1 never passes.
+  EXPECT_EQ(ErrorOf("seeds: 10\n" + e + "min_rate: {goal_within_s: 0.9}\n"),
+            "s.yaml:5: min_rate.goal_within_s: cannot pass with seeds: 10 (10 of 10 give a "
+            "Wilson 95 % lower bound of 0.722); needs seeds: 35 or more");
+  EXPECT_NE(ErrorOf("seeds: 10\n" + e + "min_rate: {goal_within_s: 1}\n")
+                .find("no number of seeds shows a rate of 1"),
+            std::string::npos);
+  EXPECT_EQ(ErrorOf("seeds: 35\n" + e + "min_rate: {goal_within_s: 0.9}\n"), "");
+
+  EXPECT_EQ(ErrorOf(e + "expect_fail_with: [proportional]\n"),
+            "s.yaml:4: expect_fail_with: expected {controller: [check, ...]}: the checks that "
+            "must fail with that controller, e.g. {proportional: [goal_within_s]}");
+  EXPECT_EQ(ErrorOf(e + "expect_fail_with: {pid: [goal_within_s]}\n"),
+            "s.yaml:4: expect_fail_with.pid: 'pid' is not fuzzy | proportional");
+  EXPECT_EQ(ErrorOf(e + "expect_fail_with:\n  proportional: [goal_within_s, shot_within_s]\n"),
+            "s.yaml:5: expect_fail_with.proportional: 'shot_within_s' is not a check of this "
+            "scenario (its checks: goal_within_s, touch_within_s)");
+  EXPECT_EQ(ErrorOf(e + "expect_fail_with: {fuzzy: []}\n"),
+            "s.yaml:4: expect_fail_with.fuzzy: expected a non-empty list of the checks that "
+            "must fail");
+  EXPECT_EQ(ErrorOf(e + "expect_fail_with: {fuzzy: [goal_within_s, goal_within_s]}\n"),
+            "s.yaml:4: expect_fail_with.fuzzy: 'goal_within_s' is listed twice");
+  EXPECT_NE(ErrorOf(e + "expect_fail_with: {fuzzy: [robots_stay_inside]}\n")
+                .find("s.yaml:4: expect_fail_with.fuzzy: robots_stay_inside is an invariant"),
+            std::string::npos);
+  EXPECT_EQ(ErrorOf("expect_fail_with: {fuzzy: [goal_within_s]}\n"),
+            "s.yaml:1: expect_fail_with.fuzzy: 'goal_within_s' is not a check of this scenario "
+            "(it has none)");
+  // Match configs take no seeds (bench and match have --seed and --matches).
+  EXPECT_THROW(
+      {
+        const std::string path = testing::TempDir() + "/cfg_seeds.yaml";
+        std::ofstream(path) << "seeds: 3\n";
+        LoadMatchConfigFile(path);
+      },
+      ConfigError);
+}
+
+// Checks that could not fail are refused: the retired ones with where their test went,
+// and the re-acquisition and occlusion checks in truth mode.
+TEST(ScenarioIoTest, ChecksThatCannotFailAreRefused) {
+  EXPECT_EQ(ErrorOf("expect: {slip_frames_above: 0}\n"),
+            "s.yaml:1: expect.slip_frames_above: removed: it only showed that the slip "
+            "injector ran (tests/match/faults_test.cc tests it)");
+  EXPECT_NE(ErrorOf("expect:\n  latency_spike_frames_above: 0\n")
+                .find("s.yaml:2: expect.latency_spike_frames_above: removed"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("expect: {wheel_commands_within_limits: true}\n").find("--check-invariants"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("expect:\n  reacquire_within_frames: 0\n")
+                .find("s.yaml:2: expect.reacquire_within_frames: cannot fail in truth mode"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("mode: truth\nexpect: {coasts_while_occluded: true}\n")
+                .find("s.yaml:2: expect.coasts_while_occluded: cannot fail in truth mode"),
+            std::string::npos);
+  EXPECT_EQ(ErrorOf("mode: vision\nexpect: {reacquire_within_frames: 0}\n"), "");
+  EXPECT_EQ(ErrorOf("mode: vision\nexpect: {coasts_while_occluded: true}\n"), "");
+  EXPECT_EQ(ErrorOf("expect: {coasting_error_mm_p95_below: 20}\n"), "");
+}
+
 TEST(ScenarioIoTest, DefaultsToKickoffAndTruthMode) {
   const Scenario s = ParseScenario("seed: 3\n", "k.yaml");
   EXPECT_FALSE(s.options.initial.explicit_robots);
   EXPECT_EQ(s.options.mode, Mode::kTruth);
   EXPECT_EQ(s.name, "k");
   EXPECT_TRUE(s.expect.robots_stay_inside);
+  EXPECT_EQ(s.seeds, 1);
+  EXPECT_TRUE(s.min_rate.empty());
+  EXPECT_TRUE(s.expect_fail_with.empty());
 }
 
 TEST(ScenarioIoTest, EveryShippedScenarioLoads) {
@@ -150,9 +243,9 @@ TEST(ScenarioIoTest, TheLaterFaultsAreReadWithTheirLine) {
       "  light_step: {at_s: 4, gain: 0.5}\n"
       "  camera_bump: {at_s: 3, shift_px: [2, -1], rot_deg: 0.5}\n"
       "  color_drift: {hue_deg_per_min: 10, gain_per_min: -0.1}\n"
+      "mode: vision\n"
       "expect: {coasting_frames_above: 3, coasts_while_occluded: true,\n"
-      "         wheel_commands_within_limits: true, removed_robots_gone: true,\n"
-      "         slip_frames_above: 1, latency_spike_frames_above: 2}\n",
+      "         removed_robots_gone: true, coasting_error_mm_p95_below: 40}\n",
       "f.yaml");
   const match::Faults& f = s.options.faults;
   EXPECT_EQ(f.remove_s[RobotIndex({TeamColor::kBlue, 1})], 2.5);
@@ -171,10 +264,8 @@ TEST(ScenarioIoTest, TheLaterFaultsAreReadWithTheirLine) {
   EXPECT_TRUE(f.Any());
   EXPECT_EQ(s.expect.coasting_frames_above, 3);
   EXPECT_TRUE(s.expect.coasts_while_occluded);
-  EXPECT_TRUE(s.expect.wheel_commands_within_limits);
   EXPECT_TRUE(s.expect.removed_robots_gone);
-  EXPECT_EQ(s.expect.slip_frames_above, 1);
-  EXPECT_EQ(s.expect.latency_spike_frames_above, 2);
+  EXPECT_EQ(s.expect.coasting_error_mm_p95_below, 40.0);
   EXPECT_EQ(ErrorOf("faults:\n  occlusions: [{frames: 3}]\n"),
             "s.yaml:2: faults.occlusions.at_s: is missing");
   EXPECT_EQ(ErrorOf("faults:\n  light_step: {gain: 0.5, at: 1}\n"),
