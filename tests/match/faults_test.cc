@@ -157,6 +157,94 @@ TEST(FaultsTest, AnOccludedBallIsNotMeasuredAndThePredictorCoasts) {
   EXPECT_EQ(res.coasting_frames, 10);
 }
 
+// Runs of true values in `on` (a run still open at the end counts): their number and
+// whether every closed run was `length` long.
+struct Runs {
+  int count = 0;
+  bool lengths_ok = true;
+};
+Runs CountRuns(const std::vector<bool>& on, int length) {
+  Runs r;
+  int run = 0;
+  for (std::size_t k = 0; k <= on.size(); ++k) {
+    if (k < on.size() && on[k]) {
+      ++run;
+      continue;
+    }
+    if (run > 0) {
+      ++r.count;
+      // A closed run is one burst, or bursts back to back (a multiple of the length).
+      if (k < on.size() && run % length != 0) r.lengths_ok = false;
+    }
+    run = 0;
+  }
+  return r;
+}
+
+// The slip and spike injectors at the settings of scenarios/fault_wheel_slip.yaml and
+// fault_latency_spikes.yaml (what their `slip_frames_above: 0` and
+// `latency_spike_frames_above: 0` used to show, now with a bound): bursts of the
+// configured length and magnitude, starting with probability rate * T in each frame
+// outside a burst, i.e. their count within 4 sigma of the binomial mean.
+TEST(FaultsTest, SlipAndSpikeBurstsComeAtTheirRateAndLength) {
+  MatchOptions o;
+  o.mode = Mode::kTruth;
+  o.duration_s = 300.0;  // ~8600 frames: 4 sigma is 10 % of the slip count, 25 % of the spikes'
+  o.faults.slip_burst_per_s = 1.0;
+  o.faults.slip_burst_frames = 8;
+  o.faults.slip_fraction = 0.4;
+  o.faults.latency_spike_per_s = 1.0;
+  o.faults.latency_spike_frames = 6;
+  o.faults.latency_spike_ms = 140;
+  Frames obs;
+  RunMatch(BuildMatchConfig(o), 9, &obs);
+  const double p = 1.0 * 1e-3 * o.period_ms;  // start probability per frame
+  // Bursts and trials of one burst series: bursts back to back count as one run, and a
+  // start can only come outside a burst, so the trials are the frames outside bursts
+  // plus one per burst.
+  struct Count {
+    double bursts = 0.0, trials = 0.0;
+  };
+  auto count = [](const std::vector<bool>& on, int length, const char* what) {
+    const Runs r = CountRuns(on, length);
+    EXPECT_TRUE(r.lengths_ok) << what;
+    EXPECT_GE(r.count, 1) << what;
+    int on_frames = 0;
+    for (bool b : on) on_frames += b;
+    const int bursts = (on_frames + length - 1) / length;
+    return Count{static_cast<double>(bursts), static_cast<double>(on.size() - on_frames + bursts)};
+  };
+  auto expect_binomial = [p](const Count& c, const char* what) {
+    const double mean = p * c.trials, sd = std::sqrt(c.trials * p * (1.0 - p));
+    EXPECT_NEAR(c.bursts, mean, 4.0 * sd)
+        << what << ": " << c.bursts << " bursts in " << c.trials << " trials";
+  };
+  std::vector<bool> spike;
+  for (const FrameInfo& f : obs.frames) {
+    EXPECT_TRUE(f.latency_spike_ms == 0 || f.latency_spike_ms == 140) << f.latency_spike_ms;
+    spike.push_back(f.latency_spike_ms > 0);
+  }
+  expect_binomial(count(spike, 6, "latency spikes"), "latency spikes");
+  Count slips;  // pooled over the robots (independent draws)
+  for (int i = 0; i < kNumRobots; ++i) {
+    std::vector<bool> slip;
+    for (const FrameInfo& f : obs.frames) slip.push_back(f.slipping[i]);
+    const Count c = count(slip, 8, "wheel slip");
+    slips.bursts += c.bursts;
+    slips.trials += c.trials;
+  }
+  expect_binomial(slips, "wheel slip");
+  // No injector, no burst.
+  o.faults = Faults{};
+  o.duration_s = 10.0;
+  Frames none;
+  RunMatch(BuildMatchConfig(o), 9, &none);
+  for (const FrameInfo& f : none.frames) {
+    EXPECT_EQ(f.latency_spike_ms, 0);
+    for (bool b : f.slipping) EXPECT_FALSE(b);
+  }
+}
+
 // Every fault at once, twice with one seed: the same match; another seed another one.
 TEST(FaultsTest, SameSeedSameMatchWithEveryFault) {
   MatchOptions o;
