@@ -4,9 +4,11 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <string>
+#include <vector>
 
 #include "tests/cli_fixture.h"
 
@@ -120,6 +122,85 @@ TEST_F(Cli, UnknownSubcommandOrOptionIsAUsageError) {
   EXPECT_NE(Run("fly", &out, &err), 0);
   EXPECT_NE(Run("sim --warp 9", &out, &err), 0);
   EXPECT_NE(err.find("warp"), std::string::npos) << err;
+}
+
+// scenario over seeds: per check successes/N, rate and Wilson interval; seed 0 is the
+// file's seed:, --seeds overrides seeds:; exit 0 only when exactly the checks
+// expect_fail_with names fail.
+TEST_F(Cli, ScenarioCountsEachCheckOverTheSeeds) {
+  // No referee, a robot standing still: nobody scores, so goal_within_s fails in every seed.
+  const std::string base =
+      "seed: 41\nduration_s: 0.5\nreferee: {enabled: false}\nseeds: 3\n"
+      "robots:\n  - {robot: yellow1, pose: [-0.3, 0, 0]}\n"
+      "expect: {goal_within_s: 0.4, no_goal: true}\n";
+  const std::string plain = Write("plain.yaml", base);
+  std::string out, err;
+  ASSERT_EQ(Run("scenario " + plain + " --json --check-invariants", &out, &err), 1) << err;
+  const json j = json::parse(out).at(0);
+  EXPECT_EQ(j.at("seeds"), 3);
+  EXPECT_FALSE(j.at("passed").get<bool>());
+  ASSERT_EQ(j.at("runs").size(), 3u);
+  EXPECT_EQ(j.at("runs").at(0).at("seed"), 41);  // seed 0 is the file's seed
+  EXPECT_NE(j.at("runs").at(1).at("seed"), 41);
+  const json& goal = j.at("checks").at(0);
+  EXPECT_EQ(goal.at("check"), "goal_within_s");
+  EXPECT_EQ(goal.at("successes"), 0);
+  EXPECT_EQ(goal.at("failed_seeds").size(), 3u);
+  const json& none = j.at("checks").at(1);
+  EXPECT_EQ(none.at("check"), "no_goal");
+  EXPECT_EQ(none.at("successes"), 3);
+  EXPECT_DOUBLE_EQ(none.at("rate").get<double>(), 1.0);
+  EXPECT_NEAR(none.at("wilson95").at(0).get<double>(),
+              3.0 / (3.0 + 1.959963984540054 * 1.959963984540054), 1e-9);
+  EXPECT_EQ(j.at("invariants").at("violations"), 0);
+  // --seeds overrides seeds:.
+  ASSERT_EQ(Run("scenario " + plain + " --seeds 2 --json", &out, &err), 1) << err;
+  EXPECT_EQ(json::parse(out).at(0).at("runs").size(), 2u);
+  // Exactly the named check fails: an expected failure, exit 0.
+  const std::string xfail =
+      Write("xfail.yaml", base + "expect_fail_with: {fuzzy: [goal_within_s]}\n");
+  ASSERT_EQ(Run("scenario " + xfail, &out, &err), 0) << out << err;
+  EXPECT_NE(out.find("XFAIL  xfail [fuzzy, truth, 3 seeds]"), std::string::npos) << out;
+  EXPECT_NE(out.find("xfail goal_within_s: 0/3 seeds"), std::string::npos) << out;
+  // ... but not with the other controller, and not when a named check passes.
+  EXPECT_EQ(Run("scenario " + xfail + " --controller proportional", &out, &err), 1) << out;
+  const std::string both =
+      Write("both.yaml", base + "expect_fail_with: {fuzzy: [goal_within_s, no_goal]}\n");
+  ASSERT_EQ(Run("scenario " + both, &out, &err), 1) << out << err;
+  EXPECT_NE(out.find("XPASS no_goal: 3/3 seeds"), std::string::npos) << out;
+}
+
+// Bad seeds, rates and expected failures: one line naming file:line:key, exit 2.
+TEST_F(Cli, ScenarioRefusesBadSeedsRatesAndCheckNames) {
+  const std::string head = "duration_s: 1\nexpect: {no_goal: true}\n";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"seeds: 0\n", "s.yaml:3: seeds: must be in [1, 10000]"},
+      {"seeds: 50\nmin_rate: {no_goal: 1.5}\n", "s.yaml:4: min_rate.no_goal: must be in (0, 1]"},
+      {"seeds: 50\nmin_rate: {no_gaol: 0.5}\n",
+       "s.yaml:4: min_rate.no_gaol: 'no_gaol' is not a check of this scenario"},
+      {"seeds: 5\nmin_rate: {no_goal: 0.9}\n",
+       "s.yaml:4: min_rate.no_goal: cannot pass with seeds: 5"},
+      {"expect_fail_with: {proportional: [goal_within_s]}\n",
+       "s.yaml:3: expect_fail_with.proportional: 'goal_within_s' is not a check of this "
+       "scenario (its checks: no_goal)"},
+      {"expect_fail_with: [proportional]\n", "s.yaml:3: expect_fail_with: expected {controller:"},
+      {"expect_fail_win: {fuzzy: [no_goal]}\n", "s.yaml:3: expect_fail_win: unknown key"},
+  };
+  for (const auto& [tail, want] : cases) {
+    const std::string f = Write("s.yaml", head + tail);
+    std::string out, err;
+    EXPECT_EQ(Run("scenario " + f, &out, &err), 2) << tail;
+    EXPECT_NE(err.find(want), std::string::npos) << tail << " -> " << err;
+    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+    EXPECT_EQ(out, "");
+  }
+  // --seeds must still let each min_rate pass.
+  const std::string f = Write("r.yaml", head + "seeds: 40\nmin_rate: {no_goal: 0.9}\n");
+  std::string out, err;
+  EXPECT_EQ(Run("scenario " + f + " --seeds 10", &out, &err), 2);
+  EXPECT_NE(err.find("--seeds 10: "), std::string::npos) << err;
+  EXPECT_NE(Run("scenario " + f + " --seeds 0", &out, &err), 0);
+  EXPECT_NE(err.find("--seeds"), std::string::npos) << err;
 }
 
 }  // namespace
