@@ -17,6 +17,11 @@ ScenarioProbe::ScenarioProbe(const Expectations& e, const FieldGeometry& field,
 
 void ScenarioProbe::OnFrame(const FrameInfo& info) {
   const WorldState& w = *info.truth;
+  const std::optional<int> who = touch_.OnFrame(w);
+  if (who) {
+    auto& t = touch_s_[static_cast<int>(RobotAt(*who).team)];
+    if (!t) t = info.time_s;
+  }
   for (std::size_t i = 0; i < e_.reach.size(); ++i) {
     if (reach_times_[i]) continue;
     const match::PoseWithin& p = e_.reach[i];
@@ -74,7 +79,13 @@ void ScenarioProbe::OnFrame(const FrameInfo& info) {
   if (info.camera_step) ++camera_steps_;
   if (info.ball_coasting) {
     ++coasting_;
-    coasting_err_mm_.push_back(1e3 * Norm(info.ball_estimate.pos - w.ball.pos));
+    // No predictor can know a touch it did not see: the rest of this blind spell is left
+    // out of the coasting error.
+    touched_blind_ = touched_blind_ || who.has_value();
+    if (!touched_blind_)
+      coasting_err_mm_.push_back(1e3 * Norm(info.ball_estimate.pos - w.ball.pos));
+  } else {
+    touched_blind_ = false;
   }
   if (info.occluded) {
     ++occluded_;
@@ -98,10 +109,6 @@ void ScenarioProbe::OnFrame(const FrameInfo& info) {
       ++batteries_out_;
     }
     battery_moved_m_ = std::max(battery_moved_m_, Norm(p - *battery_at_[i]));
-  }
-  if (const std::optional<int> who = touch_.OnFrame(w)) {
-    auto& t = touch_s_[static_cast<int>(RobotAt(*who).team)];
-    if (!t) t = info.time_s;
   }
 }
 

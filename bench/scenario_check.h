@@ -69,7 +69,8 @@ class ScenarioProbe : public match::MatchObserver {
   int occluded_measured() const { return occluded_measured_; }
   /// Of occluded frames, those the predictor did not coast.
   int occluded_not_coasting() const { return occluded_not_coasting_; }
-  /// The ball estimate's error against the truth in each frame the predictor coasted (mm).
+  /// The ball estimate's error against the truth in each frame the predictor coasted, up
+  /// to a robot's touch in that blind spell (mm).
   const std::vector<double>& coasting_errors_mm() const { return coasting_err_mm_; }
   /// Robots removed (faults), and frames one was on the pitch or seen after removal.
   int robots_removed() const { return removed_; }
@@ -100,6 +101,7 @@ class ScenarioProbe : public match::MatchObserver {
   int gaps_ = 0, camera_steps_ = 0, coasting_ = 0, occluded_ = 0, occluded_measured_ = 0,
       occluded_not_coasting_ = 0, removed_ = 0, removed_seen_ = 0;
   std::vector<double> coasting_err_mm_;
+  bool touched_blind_ = false;  // a robot touched the ball since the predictor began coasting
   std::array<bool, kNumRobots> removed_at_{};
   std::array<std::optional<Vec2>, kNumRobots> battery_at_{};
   int batteries_out_ = 0;

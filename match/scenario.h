@@ -56,7 +56,8 @@ struct Expectations {
   /// frames over the match.
   std::optional<int> coasting_frames_above;
   /// Faults: the p95 of the predictor's ball error (estimate against the truth) over the
-  /// frames it coasted is below this (mm); fails when it never coasted.
+  /// frames it coasted is below this (mm); a blind spell's frames from a robot's touch on
+  /// are left out (no predictor knows a kick it did not see). Fails when it never coasted.
   std::optional<double> coasting_error_mm_p95_below;
   /// Vision faults: in every frame the ball was under an injected occluder it was not
   /// measured and the predictor coasted; fails when the ball was never occluded. Refused in

@@ -172,12 +172,19 @@ void AddScenarioCommand(CLI::App& app, Handler* run) {
           nlohmann::ordered_json per_seed = nlohmann::ordered_json::array();
           for (const SeedRun& run : runs) {
             std::vector<std::string> failed;
+            nlohmann::ordered_json values = nlohmann::ordered_json::object();
             for (const auto& ch : run.outcome.checks) {
               if (!ch.passed) failed.push_back(ch.name);
+              if (ch.value) {
+                values[ch.name] = *ch.value;
+              } else if (!ch.unit.empty()) {
+                values[ch.name] = nullptr;  // measured nothing (e.g. no goal)
+              }
             }
             per_seed.push_back({{"seed", run.seed},
                                 {"score", {{"yellow", run.goals[0]}, {"blue", run.goals[1]}}},
-                                {"failed", failed}});
+                                {"failed", failed},
+                                {"values", values}});
           }
           j["runs"] = per_seed;
           j["timing"] = {{"wall_s", wall_s}};

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <set>
+#include <tuple>
 
 #include "common/rng.h"
 
@@ -374,6 +375,43 @@ TEST(ScenarioCheckTest, OcclusionCoastingRemovalAndCameraStepChecks) {
   }
   EXPECT_EQ(failed, (std::vector<std::string>{"coasting_error_mm_p95_below",
                                               "coasts_while_occluded", "removed_robots_gone"}));
+}
+
+// The coasting error leaves out a blind spell's frames from a robot's touch on (the
+// predictor cannot know that kick), and counts again from the next blind spell.
+TEST(ScenarioCheckTest, CoastingErrorLeavesOutTheFramesAfterABlindTouch) {
+  const Scenario s =
+      ParseScenario("expect: {coasting_error_mm_p95_below: 30, touch_within_s: 5}\n", "c.yaml");
+  ScenarioProbe probe(s.expect, FieldGeometry{}, RobotParams{});
+  WorldState w;
+  for (auto& rb : w.robots) rb.active = false;
+  w.robots[1].active = true;
+  w.robots[1].pose = {0.0, 0.05, 0.0};  // within reach of the ball
+  FrameInfo info;
+  info.truth = &w;
+  // (coasting, ball speed, estimate error in m): frame 2 is kicked in a blind spell, which
+  // goes on to frame 3; frame 5 is blind again.
+  const std::vector<std::tuple<bool, double, double>> frames = {
+      {false, 0.0, 0.0}, {true, 0.0, 0.01}, {true, 1.0, 0.2},
+      {true, 1.0, 0.3},  {false, 1.0, 0.0}, {true, 1.0, 0.02}};
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    const auto [coasting, v, err] = frames[k];
+    info.time_s = 0.035 * static_cast<double>(k);
+    info.ball_coasting = coasting;
+    w.ball.vel = {v, 0.0};
+    info.ball_estimate.pos = w.ball.pos + Vec2{err, 0.0};
+    probe.OnFrame(info);
+  }
+  EXPECT_EQ(probe.coasting_frames(), 4);
+  ASSERT_EQ(probe.coasting_errors_mm().size(), 2u);
+  EXPECT_NEAR(probe.coasting_errors_mm()[0], 10.0, 1e-9);
+  EXPECT_NEAR(probe.coasting_errors_mm()[1], 20.0, 1e-9);
+  ASSERT_TRUE(probe.first_touch_s()[0].has_value());  // the kick was a touch
+  EXPECT_NEAR(*probe.first_touch_s()[0], 0.07, 1e-12);
+  MatchResult r;
+  const ScenarioOutcome o = Evaluate(s, r, probe);
+  ASSERT_EQ(o.checks[1].name, "coasting_error_mm_p95_below");
+  EXPECT_TRUE(o.checks[1].passed) << o.checks[1].measured;  // 20 mm, not 300
 }
 
 // A pose reached after its limit is a failure with the time it was reached (the figure
