@@ -4,6 +4,7 @@
 # The same drift breaks the vision between 30 and 40 s (docs/RELIABILITY.md).
 description: vision mode, hue and gain drifting, rolling ball intercept
 seed: 27
+seeds: 10
 mode: vision
 duration_s: 10
 referee: {two_halves: false}
@@ -12,7 +13,9 @@ faults:
 ball: {pos: [0.25, -0.40], vel: [0.0, 0.50]}
 robots:
   - {robot: yellow1, pose: [-0.30, 0.0, 0]}
+# Limits: measured over 40 seeds per controller (soccerbench scenario scenarios/vision_color_drift.yaml --seeds 40 --controller fuzzy|proportional),
+# merged build of 2026-12-20 (main e24e95a); the margin beside each.
 expect:
-  ball_found_rate_above: 0.9
-  ball_error_mm_p95_below: 5
-  goal_within_s: 9
+  ball_found_rate_above: 0.98     # 1.000 in every seed - 2 %
+  ball_error_mm_p95_below: 2.5    # p95 over the seeds 1.19 mm (proportional) + 25 %, at least 1 mm
+  goal_within_s: 4.6              # p95 4.11 s (fuzzy) + 10 %

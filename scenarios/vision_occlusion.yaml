@@ -5,6 +5,7 @@
 # out (measured: 3), and the attacker still scores.
 description: vision mode, the rolling ball passes under a card, the predictor coasts
 seed: 27
+seeds: 10
 mode: vision
 duration_s: 10
 referee: {two_halves: false}
@@ -13,7 +14,9 @@ faults:
 ball: {pos: [0.25, -0.40], vel: [0.0, 0.50]}
 robots:
   - {robot: yellow1, pose: [-0.30, 0.0, 0]}
+# Limits: measured over 40 seeds per controller (soccerbench scenario scenarios/vision_occlusion.yaml --seeds 40 --controller fuzzy|proportional),
+# merged build of 2026-12-20 (main e24e95a); the margin beside each.
 expect:
   coasts_while_occluded: true
-  reacquire_within_frames: 4
-  goal_within_s: 9
+  reacquire_within_frames: 4   # 3 in every seed + 1 frame
+  goal_within_s: 4.6            # p95 4.14 s (proportional) + 10 %

@@ -4,9 +4,10 @@ sb_add_test(match_unit_test
   LIBS sb::match LABELS match)
 sb_add_test(match_loop_test SOURCES match_test.cc LIBS sb::match sb::io sb::report LABELS match)
 
-# Scenario regression tests, run through the CLI as a user would.
-# scenario.<name>.<controller>; files listing the controller in expect_fail_with
-# pass only when the expectations are NOT met (checked by `soccerbench scenario`).
+# Scenario regression tests, run through the CLI as a user would, over each file's
+# `seeds:` and with the invariants checked every frame (wheel limits among them).
+# scenario.<name>.<controller>; a file whose expect_fail_with names checks for the
+# controller passes only when exactly those fail (checked by `soccerbench scenario`).
 set(SB_SCENARIOS_BOTH
   static_shot_right static_shot_left static_shot_wing rolling_intercept facing_away
   turn_in_place wall_bounce shot_around_goalkeeper goalkeeper_save ball_in_corner
@@ -22,13 +23,15 @@ set(SB_SCENARIOS_ONE kickoff free_ball robots_colliding head_on_goto)
 foreach(name ${SB_SCENARIOS_BOTH})
   foreach(c fuzzy proportional)
     add_test(NAME scenario.${name}.${c}
-             COMMAND soccerbench scenario ${PROJECT_SOURCE_DIR}/scenarios/${name}.yaml --controller ${c})
+             COMMAND soccerbench scenario ${PROJECT_SOURCE_DIR}/scenarios/${name}.yaml --controller ${c}
+                     --check-invariants)
     set_tests_properties(scenario.${name}.${c} PROPERTIES LABELS "match;scenario" TIMEOUT 120)
   endforeach()
 endforeach()
 foreach(name ${SB_SCENARIOS_ONE})
   add_test(NAME scenario.${name}.fuzzy
-           COMMAND soccerbench scenario ${PROJECT_SOURCE_DIR}/scenarios/${name}.yaml --controller fuzzy)
+           COMMAND soccerbench scenario ${PROJECT_SOURCE_DIR}/scenarios/${name}.yaml --controller fuzzy
+                   --check-invariants)
   set_tests_properties(scenario.${name}.fuzzy PROPERTIES LABELS "match;scenario" TIMEOUT 120)
 endforeach()
 
