@@ -19,4 +19,5 @@ robots:
 expect:
   coasts_while_occluded: true
   reacquire_within_frames: 4   # 3 in every seed + 1 frame
+  coasting_error_mm_p95_below: 5   # p95 over the seeds 3.87 mm (both) + 25 %, at least 1 mm
   goal_within_s: 4.6            # p95 4.14 s (proportional) + 10 %
