@@ -209,7 +209,7 @@ std::string RatesText(const ScenarioRates& r, const std::string& mode);
 /// The rates as JSON: "seeds", "passed", "expected_failure", per check "check", "passed"
 /// (as expected), "met", "must_fail", "successes", "seeds", "rate", "wilson95" [lo, hi],
 /// "min_rate" (null: every seed), "failed_seeds", "values" {median, p95, max, missing},
-/// "measured"; and "invariants" when checked.
+/// "measured" (seed 0's); and "invariants" when checked.
 template <typename Json>
 Json RatesJson(const ScenarioRates& r) {
   Json checks = Json::array();
