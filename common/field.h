@@ -36,7 +36,7 @@ struct FieldGeometry {
   }
 };
 
-/// Differential-drive robot, constant parameters (defaults from DESIGN.md).
+/// Differential-drive robot, constant parameters (defaults: docs/paper-notes.md, conventions).
 struct RobotParams {
   double size_m = 0.075;                 ///< side of the cube
   double mass_kg = 0.18;                 ///< total mass

@@ -61,8 +61,8 @@ struct NamedColorClass {
   bool operator==(const NamedColorClass&) const = default;
 };
 
-/// The built-in classes, tuned to the renderer's default palette (DESIGN.md):
-/// ball orange RGB 255,120,0 -> h 14; yellow 255,230,0 -> 27; blue 0,60,255 -> 113;
+/// The built-in classes, tuned to the renderer's default palette (docs/paper-notes.md,
+/// conventions): ball orange RGB 255,120,0 -> h 14; yellow 255,230,0 -> 27; blue 0,60,255 -> 113;
 /// red 230,0,0 -> 0; green 0,200,0 -> 60; magenta 230,0,230 -> 150; cyan 0,220,220
 /// -> 90; and three pale colours told apart from their saturated hues by
 /// saturation, which vignetting, flicker and blur into the black top all keep:

@@ -12,7 +12,7 @@
 
 namespace sb::vision {
 
-/// Constant vision parameters (defaults match DESIGN.md and the paper).
+/// Constant vision parameters (defaults match docs/paper-notes.md and the paper).
 struct VisionConfig {
   ColorClasses colors;  ///< colour thresholds, by class name
   /// Robot-top patterns of the yellow and blue team (index TeamColor): sizes, team

@@ -54,12 +54,12 @@ struct ClassColor {
   bool operator==(const ClassColor&) const = default;
 };
 
-/// The painted colours of the default classes (DESIGN.md): ball orange, the team
-/// colours, the ID colours red, green, magenta, and cyan, pink, sky_blue,
-/// light_green for other patterns.
+/// The painted colours of the default classes (docs/paper-notes.md, conventions): ball orange, the
+/// team colours, the ID colours red, green, magenta, and cyan, pink, sky_blue, light_green for
+/// other patterns.
 std::vector<ClassColor> DefaultClassColors();
 
-/// Colours, BGR (OpenCV order). Defaults from DESIGN.md.
+/// Colours, BGR (OpenCV order). Defaults: docs/paper-notes.md, conventions.
 struct Palette {
   cv::Vec3b field{0, 0, 0};           ///< pitch floor (black)
   cv::Vec3b line{255, 255, 255};      ///< painted lines (white)

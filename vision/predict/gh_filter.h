@@ -1,6 +1,6 @@
 #pragma once
 // The paper's predictor: a g-h (alpha-beta) filter per axis, eqs. (5)-(6) read
-// as in DESIGN.md: predict x̄ = x̂ + T·v̂, innovation r = z - x̄,
+// as in docs/paper-notes.md: predict x̄ = x̂ + T·v̂, innovation r = z - x̄,
 // x̂ = x̄ + g·r, v̂ = v̂ + h·r/T, with T the actual time since the last update.
 
 #include <optional>
