@@ -9,18 +9,13 @@
 
 #include "bench/drill.h"
 #include "bench/stats.h"
+#include "common/hash.h"
 #include "io/files.h"
 
 namespace sb::bench {
 namespace {
 
 using nlohmann::ordered_json;
-
-std::string Hex(std::uint64_t v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "0x%llx", static_cast<unsigned long long>(v));
-  return buf;
-}
 
 // A level's JSON value: a number or boolean where the YAML scalar is one, else its text.
 ordered_json LevelJson(const io::AblationFactor& f, std::size_t k) {
@@ -55,7 +50,7 @@ ordered_json DesignJson(const io::AblationDesign& d) {
   }
   const match::MatchOptions& o = d.cells.front().options;
   return {{"file", d.file},
-          {"hash", Hex(d.content_hash)},
+          {"hash", HashHex(d.content_hash)},
           {"description", d.description},
           {"test", d.test_label},
           {"reference", d.reference_label},
@@ -148,7 +143,7 @@ std::vector<std::vector<match::MatchResult>> RunAblation(const AblateOptions& a,
       throw io::ConfigError("--out " + a.out_dir + ": not a folder");
     const std::string manifest = (fs::path(a.out_dir) / "design.json").string();
     ordered_json mine = {{"design", d.file},
-                         {"hash", Hex(d.content_hash)},
+                         {"hash", HashHex(d.content_hash)},
                          {"cells", d.cells.size()},
                          {"matches_per_cell", d.matches}};
     if (fs::exists(manifest)) {
@@ -194,11 +189,8 @@ std::vector<std::vector<match::MatchResult>> GroupAblationRecords(
     std::vector<std::vector<std::int64_t>>* missing) {
   const io::AblationDesign& d = a.design;
   std::vector<io::json> runs;
-  for (std::size_t k = 0; k < d.cells.size(); ++k) {
-    AblateOptions whole = a;
-    whole.shard_index = 0, whole.shard_count = 1;  // shards share the run identity
-    runs.push_back(RunIdentity(CellBench(whole, k)));
-  }
+  // Shards of a cell share its run identity (it names no shard).
+  for (std::size_t k = 0; k < d.cells.size(); ++k) runs.push_back(RunIdentity(CellBench(a, k)));
   std::vector<std::vector<SourcedRecord>> by_cell(d.cells.size());
   for (const SourcedRecord& r : records) {
     std::size_t k = 0;

@@ -138,6 +138,13 @@ std::vector<std::int64_t> CheckRecords(const std::vector<SourcedRecord>& records
   return missing;
 }
 
+void AddSourcedRecords(const io::JsonlFile& f, const std::string& path,
+                       std::vector<SourcedRecord>* out) {
+  for (std::size_t k = 0; k < f.records.size(); ++k) {
+    out->push_back({f.records[k], path + ":" + std::to_string(f.lines[k])});
+  }
+}
+
 BenchFileRun RunBenchToFile(const BenchOptions& b, const std::string& path, bool resume,
                             const RecordSink& on_record) {
   namespace fs = std::filesystem;
@@ -152,9 +159,7 @@ BenchFileRun RunBenchToFile(const BenchOptions& b, const std::string& path, bool
   }
   if (exists && resume) {
     const io::JsonlFile f = io::ReadJsonl(path, /*allow_partial_tail=*/true);
-    for (std::size_t k = 0; k < f.records.size(); ++k) {
-      old.push_back({f.records[k], path + ":" + std::to_string(f.lines[k])});
-    }
+    AddSourcedRecords(f, path, &old);
     CheckRecords(old, &run);
     const std::set<std::int64_t> mine(shard.begin(), shard.end());
     for (const SourcedRecord& s : old) {

@@ -71,6 +71,10 @@ struct SourcedRecord {
   std::string where;  ///< "file:line"
 };
 
+/// Appends the records of `f`, read from `path`, each with its "path:line".
+void AddSourcedRecords(const io::JsonlFile& f, const std::string& path,
+                       std::vector<SourcedRecord>* out);
+
 /// Checks that records belong together: each has the run of `expected` (or of the
 /// first record), and no index repeats. Throws io::ConfigError naming both places and
 /// the first difference. Returns the indices of 0 .. run.matches - 1 that are absent.

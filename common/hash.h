@@ -4,6 +4,8 @@
 
 #include <bit>
 #include <cstdint>
+#include <sstream>
+#include <string>
 #include <string_view>
 
 namespace sb {
@@ -31,5 +33,12 @@ class Fnv1a {
   }
   std::uint64_t h_ = 0xcbf29ce484222325ull;
 };
+
+/// A hash as the records write it: "0x" and lowercase hex digits, no padding.
+inline std::string HashHex(std::uint64_t v) {
+  std::ostringstream o;
+  o << "0x" << std::hex << v;
+  return o.str();
+}
 
 }  // namespace sb

@@ -28,6 +28,15 @@ void Partition(fl::InputVariable* v, double side) {
   Term<fl::Triangle>(v, "P180")->configure(fl::Op::str(side) + " 180 " + fl::Op::str(360.0 - side));
 }
 
+// Parses FuzzyLite Language text; a parse error is std::invalid_argument "<who>: ...".
+std::unique_ptr<fl::Engine> ParseFll(const std::string& fll, const char* who) {
+  try {
+    return std::unique_ptr<fl::Engine>(fl::FllImporter().fromString(fll));
+  } catch (const fl::Exception& ex) {
+    throw std::invalid_argument(std::string(who) + ": " + ex.what());
+  }
+}
+
 }  // namespace
 
 void FuzzyShape::Validate() const {
@@ -42,12 +51,7 @@ void FuzzyShape::Validate() const {
 
 std::string ReshapeRuleBase(const std::string& fll, const FuzzyShape& shape) {
   shape.Validate();
-  std::unique_ptr<fl::Engine> e;
-  try {
-    e.reset(fl::FllImporter().fromString(fll));
-  } catch (const fl::Exception& ex) {
-    throw std::invalid_argument(std::string("ReshapeRuleBase: ") + ex.what());
-  }
+  const std::unique_ptr<fl::Engine> e = ParseFll(fll, "ReshapeRuleBase");
   for (const char* name : {"distance", "theta_r", "theta_t"}) {
     if (!e->hasInputVariable(name)) {
       throw std::invalid_argument(std::string("ReshapeRuleBase: no input variable ") + name);
@@ -63,12 +67,7 @@ std::string ReshapeRuleBase(const std::string& fll, const FuzzyShape& shape) {
 }
 
 std::string WithoutBackwardRules(const std::string& fll) {
-  std::unique_ptr<fl::Engine> e;
-  try {
-    e.reset(fl::FllImporter().fromString(fll));
-  } catch (const fl::Exception& ex) {
-    throw std::invalid_argument(std::string("WithoutBackwardRules: ") + ex.what());
-  }
+  const std::unique_ptr<fl::Engine> e = ParseFll(fll, "WithoutBackwardRules");
   int changed = 0;
   for (fl::RuleBlock* block : e->ruleBlocks()) {
     for (fl::Rule* rule : block->rules()) {

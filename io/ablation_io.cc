@@ -177,9 +177,8 @@ AblationDesign LoadAblationDesign(const std::string& path, const AblationOverrid
     base = LoadYamlFile(config_name);
     if (!base.IsMap()) m.Fail(m.Raw("config"), "config", config_name + " is not a mapping");
     if (base["seed"]) {
-      d.seed = base["seed"].as<std::uint64_t>();
+      if (!m.Has("seed")) d.seed = base["seed"].as<std::uint64_t>();  // the design's own wins
       base.remove("seed");
-      if (m.Has("seed")) m.Get("seed", &d.seed);  // the design's own wins
     }
   }
   if (m.Has("duration_s")) base["duration_s"] = m.Raw("duration_s");
@@ -197,12 +196,8 @@ AblationDesign LoadAblationDesign(const std::string& path, const AblationOverrid
   for (const auto& kv : fnode) {
     AblationFactor f;
     f.name = kv.first.as<std::string>();
-    f.line = kv.first.Mark().line + 1;
     const std::optional<FactorKind> kind = TryParseChoice<FactorKind>(f.name);
-    f.kind = kind && *kind != FactorKind::kConfig ? *kind : FactorKind::kConfig;
-    if (f.kind == FactorKind::kConfig && f.name == "config") {
-      m.Fail(kv.first, "factors.config", "is not a factor (a config key or path is)");
-    }
+    f.kind = kind ? *kind : FactorKind::kConfig;
     if (f.kind == FactorKind::kConfig &&
         (f.name == "seed" || f.name.rfind("controllers", 0) == 0 || f.name == "duration_s")) {
       m.Fail(kv.first, "factors." + f.name,

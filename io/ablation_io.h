@@ -48,8 +48,7 @@ struct AblationFactor {
   std::string name;                       ///< as written ("motion", "camera.noise_sigma")
   FactorKind kind = FactorKind::kConfig;  ///< what it changes
   std::vector<std::string> labels;  ///< each level as written, in order (the first is the base)
-  std::vector<YAML::Node> values;   ///< each level's YAML value
-  int line = 0;                     ///< line of the factor's key in the design file
+  std::vector<YAML::Node> values;   ///< each level's YAML value (it keeps its file position)
 };
 
 /// One cell: a level of every factor and the whole match it gives.
@@ -90,15 +89,14 @@ std::string CellLabel(const AblationDesign& d, const AblationCell& c);
 
 }  // namespace sb::io
 
-/// Names of the test-team factors (config paths are any other name).
+/// Names of the test-team factors; any other name is a config path (kConfig has no name).
 template <>
 struct sb::ChoiceTable<sb::io::FactorKind> {
-  static constexpr std::array<std::pair<io::FactorKind, const char*>, 7> kNames{
+  static constexpr std::array<std::pair<io::FactorKind, const char*>, 6> kNames{
       {{io::FactorKind::kMotion, "motion"},
        {io::FactorKind::kArrivalCm, "arrival_cm"},
        {io::FactorKind::kArrivalRule, "arrival_rule"},
        {io::FactorKind::kHeadingTolDeg, "heading_tol_deg"},
        {io::FactorKind::kFuzzyBackward, "fuzzy_backward"},
-       {io::FactorKind::kFuzzyNearBand, "fuzzy_near_band_cm"},
-       {io::FactorKind::kConfig, "config"}}};
+       {io::FactorKind::kFuzzyNearBand, "fuzzy_near_band_cm"}}};
 };

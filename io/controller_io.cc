@@ -8,6 +8,20 @@
 
 namespace sb::io {
 
+namespace {
+
+// A struct's own Validate, its message reported at the mapping's key (file:line: key: ...).
+template <typename T>
+void ValidateAt(StrictMap& m, const std::string& key, const T& v) {
+  try {
+    v.Validate();
+  } catch (const std::invalid_argument& e) {
+    m.Fail(m.Raw(key), key, e.what());
+  }
+}
+
+}  // namespace
+
 void ReadGains(StrictMap& m, const std::string& key, controller::MotionGains* k) {
   if (!m.Has(key)) return;
   StrictMap g = m.Child(key);
@@ -19,11 +33,7 @@ void ReadGains(StrictMap& m, const std::string& key, controller::MotionGains* k)
   g.Get("arrive_radius_cm", &k->arrive_radius_cm);
   g.Get("near_band_cm", &k->near_band_cm);
   g.Finish();
-  try {
-    k->Validate();
-  } catch (const std::invalid_argument& e) {
-    m.Fail(m.Raw(key), key, e.what());
-  }
+  ValidateAt(m, key, *k);
 }
 
 void ReadArrival(StrictMap& m, const std::string& key, controller::Arrival* a) {
@@ -33,11 +43,7 @@ void ReadArrival(StrictMap& m, const std::string& key, controller::Arrival* a) {
   c.Get("radius_cm", &a->radius_cm);
   c.Get("heading_tol_deg", &a->heading_tol_deg);
   c.Finish();
-  try {
-    a->Validate();
-  } catch (const std::invalid_argument& e) {
-    m.Fail(m.Raw(key), key, e.what());
-  }
+  ValidateAt(m, key, *a);
 }
 
 ControllerFile LoadControllerFile(const std::string& path) {

@@ -89,12 +89,6 @@ match::ErrorStats StatsFrom(const json& j, const std::string& n_key, const std::
           j.at(prefix + "_p95_" + unit).get<double>(), j.at(prefix + "_max_" + unit).get<double>()};
 }
 
-std::string Hex(std::uint64_t v) {
-  std::ostringstream o;
-  o << "0x" << std::hex << v;
-  return o.str();
-}
-
 // A team's gains (exact) and its rule base's FNV-1a hash (null: the shipped one).
 json SettingsJson(const match::ControllerSettings& s) {
   const controller::MotionGains& g = s.gains;
@@ -102,7 +96,7 @@ json SettingsJson(const match::ControllerSettings& s) {
   if (s.rules) {
     Fnv1a h;
     h.Add(s.rules->text);
-    rules = Hex(h.value());
+    rules = HashHex(h.value());
   }
   return {{"k_d", g.k_d},
           {"k_a", g.k_a},
@@ -122,7 +116,7 @@ json SettingsJson(const match::ControllerSettings& s) {
 json PatternJson(const RobotPattern& p) {
   Fnv1a h;
   h.Add(std::string_view(PatternToYaml(p)));
-  return {{"name", p.name}, {"hash", Hex(h.value())}};
+  return {{"name", p.name}, {"hash", HashHex(h.value())}};
 }
 
 // The kickoff placement of the defaults: no robot or ball placed, yellow kicks off.
@@ -202,7 +196,7 @@ json RunJson(const match::MatchOptions& o, std::uint64_t base_seed, std::int64_t
         {"drop_rate", o.truth_noise.drop_rate}}},
       {"controllers",
        {{"home", SettingsJson(o.settings[0])}, {"away", SettingsJson(o.settings[1])}}},
-      {"config_hash", config_hash ? json(Hex(*config_hash)) : json(nullptr)}};
+      {"config_hash", config_hash ? json(HashHex(*config_hash)) : json(nullptr)}};
   // Sides and start placement only when not the defaults, so other runs' records are as before.
   if (!o.yellow_defends_left) run["yellow_defends_left"] = false;
   if (!IsPlainKickoff(o.initial)) run["initial"] = InitialJson(o.initial);

@@ -113,12 +113,7 @@ int MergeAblation(const std::string& design, const std::vector<std::string>& pat
     }
   }
   std::vector<bench::SourcedRecord> all;
-  for (const auto& f : files) {
-    const io::JsonlFile jf = io::ReadJsonl(f);
-    for (std::size_t k = 0; k < jf.records.size(); ++k) {
-      all.push_back({jf.records[k], f + ":" + std::to_string(jf.lines[k])});
-    }
-  }
+  for (const auto& f : files) bench::AddSourcedRecords(io::ReadJsonl(f), f, &all);
   std::vector<std::vector<std::int64_t>> missing;
   const auto cells = bench::GroupAblationRecords(a, all, &missing);
   nlohmann::ordered_json r = bench::AblationReport(a.design, cells);

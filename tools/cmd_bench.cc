@@ -391,12 +391,7 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
         Refuse(std::filesystem::is_directory(f), f + ": a folder (ablation cells need --design)");
       }
       std::vector<bench::SourcedRecord> all;
-      for (const auto& f : m->files) {
-        const io::JsonlFile jf = io::ReadJsonl(f);
-        for (std::size_t k = 0; k < jf.records.size(); ++k) {
-          all.push_back({jf.records[k], f + ":" + std::to_string(jf.lines[k])});
-        }
-      }
+      for (const auto& f : m->files) bench::AddSourcedRecords(io::ReadJsonl(f), f, &all);
       std::vector<std::int64_t> missing = bench::CheckRecords(all);
       std::vector<match::MatchResult> results;
       for (auto& s : all) results.push_back(std::move(s.record.result));

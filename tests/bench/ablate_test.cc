@@ -3,36 +3,22 @@
 #include "bench/ablate.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 
 #include "io/record.h"
+#include "tests/temp_dir_fixture.h"
 
 namespace sb::bench {
 namespace {
 
-class AblateTest : public ::testing::Test {
+class AblateTest : public testing_util::TempDirFixture {
  protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("sb_ablate_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::remove_all(dir_);
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-  std::string Write(const std::string& name, const std::string& text) {
-    const std::string p = (dir_ / name).string();
-    std::ofstream(p) << text;
-    return p;
-  }
   io::AblationDesign Design(const std::string& factors, int matches = 4) {
     return io::LoadAblationDesign(Write(
         "d.yaml", "matches: " + std::to_string(matches) + "\nduration_s: 4\nfactors:\n" + factors));
   }
-  std::filesystem::path dir_;
 };
 
 TEST_F(AblateTest, EffectsAndInteractionsAreThePairedContrasts) {
@@ -175,8 +161,7 @@ TEST_F(AblateTest, ShardsMergeIntoTheUnshardedReport) {
     sh.shard_count = 2;
     RunAblation(sh);
     for (std::size_t k = 0; k < 2; ++k) {
-      const io::JsonlFile jf = io::ReadJsonl(CellFile(sh, k));
-      for (const io::Record& r : jf.records) all.push_back({r, CellFile(sh, k)});
+      AddSourcedRecords(io::ReadJsonl(CellFile(sh, k)), CellFile(sh, k), &all);
     }
   }
   std::vector<std::vector<std::int64_t>> missing;

@@ -3,29 +3,15 @@
 
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-#include <filesystem>
-#include <fstream>
+#include "tests/temp_dir_fixture.h"
 
 namespace sb::io {
 namespace {
 
 using match::ControllerKind;
 
-class AblationIoTest : public ::testing::Test {
+class AblationIoTest : public testing_util::TempDirFixture {
  protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("sb_ablation_io_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-  std::string Write(const std::string& name, const std::string& text) {
-    const std::string p = (dir_ / name).string();
-    std::ofstream(p) << text;
-    return p;
-  }
   // The refusal's message ("" when the design loads).
   std::string ErrorOf(const std::string& text, const AblationOverrides& o = {}) {
     try {
@@ -35,7 +21,6 @@ class AblationIoTest : public ::testing::Test {
     }
     return "";
   }
-  std::filesystem::path dir_;
 };
 
 TEST_F(AblationIoTest, FullFactorialCellsCarryEveryFactorAndKeepTheReference) {
