@@ -28,6 +28,7 @@ struct ScenarioArgs {
   std::string plot_dir;
   bool json = false;
   bool check_invariants = false;
+  bool list = false;
 };
 
 // One seed's match, checked.
@@ -54,6 +55,40 @@ void CheckSeedsOverride(const match::Scenario& s, int seeds) {
   }
 }
 
+// --list: what each file sets up and checks, without playing it (the README's scenario
+// table is generated from this).
+int ListScenarios(const std::vector<match::Scenario>& scenarios, bool json) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  for (const match::Scenario& s : scenarios) {
+    const match::ControllerKind controller =
+        s.test_team == TeamColor::kYellow ? s.options.yellow_controller : s.options.blue_controller;
+    std::vector<std::string> xfail;
+    for (const auto& [kind, checks] : s.expect_fail_with) xfail.push_back(ChoiceName(kind));
+    const std::vector<std::string> checks = match::CheckNames(s.expect);
+    if (json) {
+      out.push_back({{"scenario", s.name},
+                     {"file", s.file},
+                     {"description", s.description},
+                     {"mode", ChoiceName(s.options.mode)},
+                     {"controller", ChoiceName(controller)},
+                     {"seeds", s.seeds},
+                     {"duration_s", s.options.duration_s},
+                     {"checks", checks},
+                     {"expect_fail_with", xfail}});
+      continue;
+    }
+    std::string joined;
+    for (const std::string& c : checks) joined += (joined.empty() ? "" : ", ") + c;
+    std::string fails;
+    for (const std::string& x : xfail) fails += (fails.empty() ? "" : ", ") + x;
+    std::cout << "| `" << s.name << "` | " << s.description << " | " << ChoiceName(s.options.mode)
+              << " | " << s.seeds << " | " << s.options.duration_s << " s | " << joined << " | "
+              << (fails.empty() ? "—" : fails) << " |\n";
+  }
+  if (json) std::cout << out.dump(2) << "\n";
+  return 0;
+}
+
 }  // namespace
 
 void AddScenarioCommand(CLI::App& app, Handler* run) {
@@ -73,14 +108,24 @@ void AddScenarioCommand(CLI::App& app, Handler* run) {
                                 "run N seeds instead of each file's `seeds:` (seed 0 is the "
                                 "file's `seed:`; to measure deadlines and rates)")
                       ->check(Within(1, 10000));
-  c->add_option("--jobs", args->jobs, "seeds run at once (default 1)")->check(Within(1, 256));
-  c->add_flag("--check-invariants", args->check_invariants,
-              "also check finiteness, containment, overlaps, wheel limits, score and vision ids "
-              "every frame of every seed (bench/invariants.h); a violation fails the scenario");
+  auto* o_jobs =
+      c->add_option("--jobs", args->jobs, "seeds run at once (default 1)")->check(Within(1, 256));
+  auto* o_inv = c->add_flag(
+      "--check-invariants", args->check_invariants,
+      "also check finiteness, containment, overlaps, wheel limits, score and vision ids "
+      "every frame of every seed (bench/invariants.h); a violation fails the scenario");
   c->add_flag("--json", args->json, "print a JSON array of outcomes");
-  c->add_option("--plot", args->plot_dir,
-                "write DIR/<scenario>.<controller>.png orbit plots (of seed 0)")
-      ->check(CLI::ExistingDirectory);
+  auto* o_plot = c->add_option("--plot", args->plot_dir,
+                               "write DIR/<scenario>.<controller>.png orbit plots (of seed 0)")
+                     ->check(CLI::ExistingDirectory);
+  c->add_flag("--list", args->list,
+              "load and check the files, play nothing: one Markdown table row per scenario "
+              "(name, description, mode, seeds, duration, checks, controllers it must fail "
+              "with); with --json, an array")
+      ->excludes(o_jobs)
+      ->excludes(o_inv)
+      ->excludes(o_plot)
+      ->excludes(o_seeds);
   c->callback([=] {
     if (o_ctl->count()) args->controller = *kind;
     if (o_seeds->count()) args->seeds = *seeds;
@@ -101,6 +146,12 @@ void AddScenarioCommand(CLI::App& app, Handler* run) {
         }
       }
       if (bad > 0) return 2;
+      if (args->list) {
+        if (args->controller) {
+          for (match::Scenario& s : scenarios) match::SetTestController(&s, *args->controller);
+        }
+        return ListScenarios(scenarios, args->json);
+      }
       // Two scenarios of one name would write one plot.
       if (!args->plot_dir.empty()) {
         for (std::size_t i = 0; i < scenarios.size(); ++i) {

@@ -30,3 +30,21 @@ if(SB_WITH_OSMESA)
   target_compile_definitions(tools_video_test PRIVATE SB_SOCCERBENCH="$<TARGET_FILE:soccerbench>")
   add_dependencies(tools_video_test soccerbench)
 endif()
+
+# Docs that cannot drift (tools/make_docs.py): the README's generated blocks (the seed-1
+# match, the scenario table, the case count) are what this binary gives, a README edited to
+# a wrong score is caught, and every option the docs show is in its command's --help. The
+# numbers are the release build's with the camera, so only that build checks them.
+add_test(NAME docs.options
+         COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/make_docs.py options
+                 $<TARGET_FILE:soccerbench>)
+set_tests_properties(docs.options PROPERTIES LABELS "docs;tools")
+if(SB_WITH_OSMESA AND CMAKE_BUILD_TYPE STREQUAL "Release")
+  add_test(NAME docs.check
+           COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/make_docs.py check
+                   $<TARGET_FILE:soccerbench>)
+  add_test(NAME docs.selftest
+           COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/make_docs.py selftest
+                   $<TARGET_FILE:soccerbench>)
+  set_tests_properties(docs.check docs.selftest PROPERTIES LABELS docs TIMEOUT 300)
+endif()
