@@ -124,6 +124,32 @@ TEST_F(Cli, UnknownSubcommandOrOptionIsAUsageError) {
   EXPECT_NE(err.find("warp"), std::string::npos) << err;
 }
 
+// scenario --list: what a file sets up and checks, from the file, without playing it (a
+// 600 s scenario lists at once; the README's table is made from this).
+TEST_F(Cli, ScenarioListDescribesWithoutPlaying) {
+  const std::string f =
+      Write("long.yaml",
+            "description: a long one\nseed: 3\nseeds: 7\nduration_s: 600\nmode: truth\n"
+            "expect: {goal_within_s: 500, no_goal_against: yellow}\n"
+            "expect_fail_with: {proportional: [goal_within_s]}\n");
+  std::string out, err;
+  ASSERT_EQ(Run("scenario --list --json " + f, &out, &err), 0) << err;
+  const json j = json::parse(out).at(0);
+  EXPECT_EQ(j.at("scenario"), "long");
+  EXPECT_EQ(j.at("description"), "a long one");
+  EXPECT_EQ(j.at("seeds"), 7);
+  EXPECT_DOUBLE_EQ(j.at("duration_s").get<double>(), 600.0);
+  EXPECT_EQ(j.at("checks"),
+            json::parse(R"(["goal_within_s", "no_goal_against", "robots_stay_inside"])"));
+  EXPECT_EQ(j.at("expect_fail_with"), json::parse(R"(["proportional"])"));
+  EXPECT_FALSE(j.contains("runs"));  // nothing was played
+  ASSERT_EQ(Run("scenario --list " + f, &out, &err), 0) << err;
+  EXPECT_EQ(out.rfind("| `long` | a long one | truth | 7 | 600 s |", 0), 0u) << out;
+  // A bad file is still refused, and --list does not combine with options that play.
+  EXPECT_EQ(Run("scenario --list " + Write("bad.yaml", "seeds: 0\n"), &out, &err), 2);
+  EXPECT_EQ(Run("scenario --list --seeds 3 " + f, &out, &err), 2);
+}
+
 // scenario over seeds: per check successes/N, rate and Wilson interval; seed 0 is the
 // file's seed:, --seeds overrides seeds:; exit 0 only when exactly the checks
 // expect_fail_with names fail.
