@@ -5,6 +5,7 @@
 
 #include <opencv2/videoio.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -12,6 +13,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -198,6 +200,53 @@ TEST_F(VideoTruthTest, NamedLandmarksCalibrateATiltedDistortedCamera) {
     EXPECT_LT(worst_mm, 4.0);
     // The worst of six robots in one frame (the RMS over a match is bounded at 2 deg above).
     EXPECT_LT(worst_deg, 2.5);
+  }
+}
+
+// Every file of config/examples/ (the README's "Example files") does what the README says
+// with the command it shows: a file added there without a use here fails the test.
+TEST_F(VideoTruthTest, EveryExampleFileWorksWithItsReadmeCommand) {
+  const std::string dir = std::string(SB_SOURCE_DIR) + "/config/examples/";
+  std::string out, err;
+  std::vector<std::string> used;
+  auto record = [&](const std::string& file, const std::string& args) {
+    used.push_back(file);
+    EXPECT_EQ(Run(args, &out, &err), 0) << file << ": " << err;
+    return args.find("--json") == std::string::npos ? nlohmann::json() : nlohmann::json::parse(out);
+  };
+  // A match config: its seed, mode and duration reach the run identity.
+  nlohmann::json r =
+      record("match.yaml", "match --config " + dir + "match.yaml --duration 5 --json");
+  EXPECT_EQ(r["run"]["base_seed"], 7);
+  EXPECT_EQ(r["run"]["mode"], "vision");
+  // A controller file: its gains are the home team's.
+  r = record("controller.yaml",
+             "match --mode truth --duration 2 --json --home-config " + dir + "controller.yaml");
+  EXPECT_NE(r["run"].dump().find("\"creep_speed_cmps\":3.0"), std::string::npos) << r["run"];
+  // A team's own pattern: rendered and read back within a millimetre.
+  r = record("ours.yaml", "match --duration 5 --json --pattern " + dir + "ours.yaml");
+  EXPECT_LT(r["vision"]["robot_rmse_mm"].get<double>(), 1.0);
+  EXPECT_EQ(r["vision"]["robot_n"].get<int>(), 6 * r["frames"].get<int>());
+  // Colour samples on the seed-1 kickoff frame: every class learned and given back.
+  ASSERT_EQ(Run("render --seed 1 --time 0 --out " + P("kickoff.png"), &out, &err), 0) << err;
+  record("samples.yaml", "colors --image " + P("kickoff.png") + " --samples " + dir +
+                             "samples.yaml --out " + P("colors.yaml"));
+  int classes = 0;
+  std::istringstream lines(out);
+  for (std::string l; std::getline(lines, l);) {
+    const auto at = l.find(" % as itself");
+    if (at == std::string::npos) continue;
+    ++classes;
+    EXPECT_GE(std::stod(l.substr(l.rfind(' ', at - 1) + 1)), 95.0) << l;
+  }
+  EXPECT_EQ(classes, 6) << out;
+  // The tilted camera and its landmark pixels: NamedLandmarksCalibrateATiltedDistortedCamera.
+  used.push_back("tilted_camera.yaml");
+  used.push_back("tilted_points.yaml");
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    EXPECT_NE(std::find(used.begin(), used.end(), name), used.end())
+        << "config/examples/" << name << " has no use in this test";
   }
 }
 
