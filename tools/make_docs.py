@@ -151,6 +151,34 @@ def gen_scenario_count(ctx):
     return str(len(glob.glob(os.path.join(ROOT, "scenarios", "*.yaml"))))
 
 
+EXAMPLE_USE = {
+    "match.yaml": "soccerbench match --config config/examples/match.yaml --json",
+    "controller.yaml": "soccerbench match --home-config config/examples/controller.yaml",
+    "ours.yaml": "soccerbench match --pattern config/examples/ours.yaml --json",
+    "samples.yaml": "soccerbench render --seed 1 --time 0 --out frame.png && soccerbench colors "
+                    "--image frame.png --samples config/examples/samples.yaml --out colors.yaml",
+    "tilted_camera.yaml": "soccerbench render --camera config/examples/tilted_camera.yaml "
+                          "--seed 5 --time 4 --out frame.png",
+    "tilted_points.yaml": "soccerbench calibrate --points config/examples/tilted_points.yaml --model camera "
+                          "--out calib.yaml",
+}
+
+
+def gen_example_files(ctx):
+    """Each file of config/examples/ with the command that uses it (the test
+    VideoTruthTest.EveryExampleFileWorksWithItsReadmeCommand runs them)."""
+    out = ["\n"]
+    for path in sorted(glob.glob(os.path.join(ROOT, "config", "examples", "*.yaml"))):
+        name = os.path.basename(path)
+        if name not in EXAMPLE_USE:
+            sys.exit("make_docs: config/examples/%s has no command in EXAMPLE_USE" % name)
+        with open(path, encoding="utf-8") as f:
+            body = f.read()
+        out.append("<details><summary><code>config/examples/%s</code>: <code>%s</code></summary>"
+                   "\n\n```yaml\n%s```\n</details>\n" % (name, EXAMPLE_USE[name], body))
+    return "\n".join(out)
+
+
 # --- figures (written by update, never compared) --------------------------------------
 
 
@@ -218,6 +246,7 @@ GENERATORS = {
     "scenario_table": (gen_scenario_table, "cheap"),
     "scenario_count": (gen_scenario_count, "cheap"),
     "bad_input_count": (gen_bad_input_count, "cheap"),
+    "example_files": (gen_example_files, "cheap"),
     "bench_goal_rate": (gen_bench_goal_rate, "expensive"),
     "headline_equal_arrival": (gen_headline_equal_arrival, "expensive"),
 }
