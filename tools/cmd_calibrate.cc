@@ -62,7 +62,7 @@ void AddCalibrateCommand(CLI::App& app, Handler* run) {
       };
       return;
     }
-    for (const char* required : {"--points", "--model", "--out"}) {
+    for (const char* required : {"--points", "--out"}) {
       if (cmd->count(required) == 0) {
         throw CLI::RequiredError(required);
       }

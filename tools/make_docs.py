@@ -159,7 +159,7 @@ EXAMPLE_USE = {
                     "--image frame.png --samples config/examples/samples.yaml --out colors.yaml",
     "tilted_camera.yaml": "soccerbench render --camera config/examples/tilted_camera.yaml "
                           "--seed 5 --time 4 --out frame.png",
-    "tilted_points.yaml": "soccerbench calibrate --points config/examples/tilted_points.yaml --model camera "
+    "tilted_points.yaml": "soccerbench calibrate --points config/examples/tilted_points.yaml "
                           "--out calib.yaml",
 }
 
