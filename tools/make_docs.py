@@ -397,6 +397,14 @@ def options(ctx, paths=None):
     per = {s: help_options(ctx, s)[0] for s in subs}
     every = set().union(*per.values()) | help_options(ctx)[0]
     missing = []
+    # An option cannot be required and have a default at once (the help would contradict
+    # itself, as `tune --controller` once did).
+    for sub in subs:
+        text = help_options(ctx, sub)[1]
+        for block in re.split(r"\n(?=\s{2}-)", text):
+            if "REQUIRED" in block and re.search(r"\bdefault\b", block):
+                missing.append("soccerbench %s --help: `%s` is REQUIRED and has a default" %
+                               (sub, block.split()[0]))
     for path in paths or doc_paths():
         with open(path, encoding="utf-8") as f:
             text = f.read()
@@ -422,7 +430,7 @@ def options(ctx, paths=None):
     for line in sorted(set(missing)):
         print(line)
     if missing:
-        print("make_docs options: %d option(s) the docs show are not in --help" %
+        print("make_docs options: %d problem(s): options the docs show that --help lacks, or help that contradicts itself" %
               len(set(missing)))
         return 1
     print("make_docs options: every option the docs show is in its command's --help (%d "
