@@ -1,9 +1,13 @@
 #include "io/files.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -83,20 +87,78 @@ void CheckDistinctOutputs(const std::vector<std::pair<std::string, std::string>>
   }
 }
 
-std::string TempPathFor(const std::string& path) {
+namespace {
+
+std::string Errno() { return std::strerror(errno); }
+
+// The mode open(2) with 0666 gives a new file: the umask read from /proc, since umask(2)
+// can only be read by setting it, which races with other threads creating files.
+mode_t NewFileMode() {
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);) {
+    if (line.rfind("Umask:", 0) == 0) {
+      return static_cast<mode_t>(0666 & ~std::strtoul(line.c_str() + 6, nullptr, 8));
+    }
+  }
+  return 0644;
+}
+
+// mkstemps in the target's folder, keeping the extension (writers that pick the format
+// from it still work): unique across threads and processes, unlike a pid-based name.
+int MakeTemp(const std::string& path, std::string* tmp) {
   const std::filesystem::path p(WriteTarget(path));
-  const std::string name =
-      "." + p.stem().string() + ".tmp" + std::to_string(::getpid()) + p.extension().string();
-  return (p.parent_path() / name).string();
+  const std::string ext = p.extension().string();
+  std::string name = (p.parent_path() / ("." + p.stem().string() + ".tmpXXXXXX" + ext)).string();
+  const int fd = ::mkstemps(name.data(), static_cast<int>(ext.size()));
+  if (fd < 0) {
+    throw ConfigError(path + ": cannot create a temporary file beside it (" + Errno() + ")");
+  }
+  *tmp = name;
+  return fd;
+}
+
+// After a rename the new directory entry is durable only once the folder is synced.
+void SyncFolder(const std::filesystem::path& file) {
+  const std::filesystem::path dir = file.parent_path().empty() ? "." : file.parent_path();
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY);
+  if (fd < 0) return;  // nothing to sync through; the rename itself succeeded
+  ::fsync(fd);
+  ::close(fd);
+}
+
+}  // namespace
+
+std::string TempPathFor(const std::string& path) {
+  std::string tmp;
+  ::close(MakeTemp(path, &tmp));
+  return tmp;
 }
 
 void CommitTemp(const std::string& tmp, const std::string& path) {
-  std::error_code ec;
-  std::filesystem::rename(tmp, WriteTarget(path), ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw ConfigError(path + ": cannot write (rename failed)");
+  const std::string target = WriteTarget(path);
+  // An existing target keeps its mode (mkstemp made the temporary 0600); a new one gets
+  // what a plain open would have given it.
+  struct stat st {};
+  const mode_t mode = ::stat(target.c_str(), &st) == 0 ? (st.st_mode & 07777) : NewFileMode();
+  const int fd = ::open(tmp.c_str(), O_RDONLY);
+  std::string why;
+  if (fd < 0) {
+    why = "cannot reopen the temporary: " + Errno();
+  } else {
+    if (::fchmod(fd, mode) != 0) why = "cannot set its mode: " + Errno();
+    if (why.empty() && ::fsync(fd) != 0) why = "fsync failed: " + Errno();
+    ::close(fd);
   }
+  std::error_code ec;
+  if (why.empty()) {
+    std::filesystem::rename(tmp, target, ec);
+    if (ec) why = "rename failed: " + ec.message();
+  }
+  if (!why.empty()) {
+    std::filesystem::remove(tmp, ec);
+    throw ConfigError(path + ": cannot write (" + why + ")");
+  }
+  SyncFolder(target);
 }
 
 namespace {
@@ -115,18 +177,23 @@ void RefuseNonRegular(const std::string& path) {
 
 void WriteFileAtomic(const std::string& path, const std::string& contents) {
   RefuseNonRegular(path);
-  const std::string tmp = TempPathFor(path);
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out) throw ConfigError(path + ": cannot open for writing");
-    out << contents;
-    out.flush();
-    if (!out) {
-      out.close();
-      std::remove(tmp.c_str());
-      throw ConfigError(path + ": write failed");
+  std::string tmp;
+  const int fd = MakeTemp(path, &tmp);
+  const char* p = contents.data();
+  std::size_t left = contents.size();
+  while (left > 0) {
+    const ssize_t n = ::write(fd, p, left);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const std::string why = n < 0 ? Errno() : "no progress";
+      ::close(fd);
+      ::unlink(tmp.c_str());
+      throw ConfigError(path + ": write failed (" + why + ")");
     }
+    p += n;
+    left -= static_cast<std::size_t>(n);
   }
+  ::close(fd);
   CommitTemp(tmp, path);
 }
 

@@ -37,14 +37,18 @@ void CheckDistinctOutputs(const std::vector<std::pair<std::string, std::string>>
 /// symlink is written through, never replaced by a regular file.
 std::string WriteTarget(const std::string& path);
 
-/// A temporary path beside `path` with the same extension (so writers that
-/// pick the format from the extension still work), e.g. "dir/.frame.tmp1234.png".
+/// Creates an empty temporary file beside `path` (mkstemps: unique across threads and
+/// processes) with the same extension, so writers that pick the format from the
+/// extension still work, e.g. "dir/.frame.tmpa1B2c3.png", and returns its path. The
+/// caller writes it, then CommitTemp()s it or removes it.
 std::string TempPathFor(const std::string& path);
 
-/// Renames the finished temporary onto `path`; throws ConfigError on failure.
+/// Makes the finished temporary `path`: gives it the existing target's mode (a new file
+/// the umask's), fsyncs it, renames it over the target and fsyncs the folder. Throws
+/// ConfigError (and removes the temporary) on failure.
 void CommitTemp(const std::string& tmp, const std::string& path);
 
-/// Writes `contents` to `path` atomically (temporary file, then rename).
+/// Writes `contents` to `path` atomically: a mkstemp temporary, then CommitTemp.
 void WriteFileAtomic(const std::string& path, const std::string& contents);
 
 /// The largest camera image file read (a 640x480 PNG is under 1 MB).

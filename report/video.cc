@@ -13,12 +13,7 @@ namespace sb::report {
 VideoRecorder::VideoRecorder(const std::string& path, cv::Size camera_size,
                              const FieldGeometry& field, const RobotParams& robot,
                              const BallParams& ball, double fps)
-    : path_(path),
-      tmp_(io::TempPathFor(path)),
-      schematic_(camera_size.area() == 0),
-      field_(field),
-      robot_(robot),
-      ball_(ball) {
+    : path_(path), schematic_(camera_size.area() == 0), field_(field), robot_(robot), ball_(ball) {
   view_.px_per_m = 400.0;
   view_.margin_m = 0.05;
   if (schematic_) {
@@ -36,9 +31,11 @@ VideoRecorder::VideoRecorder(const std::string& path, cv::Size camera_size,
   } else {
     throw io::ConfigError(path + ": --record needs a .avi or .mp4 file name");
   }
+  tmp_ = io::TempPathFor(path);  // after the checks: a refusal leaves no temporary
   try {
     writer_.Open(tmp_, fourcc, fps, size_, true);
   } catch (const codec::Error& e) {
+    std::remove(tmp_.c_str());
     throw io::ConfigError(path + ": cannot open the video writer: " + e.reason());
   }
   if (!writer_.IsOpened()) {
@@ -102,7 +99,7 @@ void VideoRecorder::Close() {
 
 RawVideoRecorder::RawVideoRecorder(const std::string& path, cv::Size size, RawCodec codec,
                                    double fps)
-    : path_(path), tmp_(io::TempPathFor(path)), size_(size) {
+    : path_(path), size_(size) {
   const std::string ext = std::filesystem::path(path).extension().string();
   if (ext != ".avi" && ext != ".mkv") {
     throw io::ConfigError(path + ": --record-raw needs a .avi or .mkv file name");
@@ -111,9 +108,11 @@ RawVideoRecorder::RawVideoRecorder(const std::string& path, cv::Size size, RawCo
   const int fourcc = codec == RawCodec::kHuffyuv ? codec::Fourcc('H', 'F', 'Y', 'U')
                      : codec == RawCodec::kFfv1  ? codec::Fourcc('F', 'F', 'V', '1')
                                                  : codec::Fourcc('M', 'J', 'P', 'G');
+  tmp_ = io::TempPathFor(path);  // after the checks: a refusal leaves no temporary
   try {
     writer_.Open(tmp_, fourcc, fps, size_, true, codec::Backend::kFfmpeg);
   } catch (const codec::Error& e) {
+    std::remove(tmp_.c_str());
     throw io::ConfigError(path + ": cannot open the video writer: " + e.reason());
   }
   if (!writer_.IsOpened()) {
