@@ -31,7 +31,16 @@ ordered_json LevelJson(const io::AblationFactor& f, std::size_t k) {
   return f.labels[k];
 }
 
-ordered_json Ci(const MeanCi& m) { return {{"mean", m.mean}, {"ci95", {m.lo, m.hi}}, {"n", m.n}}; }
+// {"mean", "ci95", "n"}; below kMinIntervalN "ci95" is null with "ci_note" (as the bench's).
+ordered_json Ci(const MeanCi& m) {
+  ordered_json j = {{"mean", m.mean}, {"ci95", nullptr}, {"n", m.n}};
+  if (m.shown) {
+    j["ci95"] = {m.lo, m.hi};
+  } else {
+    j["ci_note"] = kSmallNNote;
+  }
+  return j;
+}
 
 ordered_json LevelsJson(const io::AblationDesign& d, const std::vector<int>& lv) {
   ordered_json j = ordered_json::object();
@@ -81,8 +90,13 @@ ordered_json Contrast(const CellValues& v,
     }
     per_unit[u] = sum / static_cast<double>(groups.size());
   }
-  const MeanCi m = MeanConfidence(per_unit);
-  return {{"mean", m.mean}, {"ci95", {m.lo, m.hi}}, {"units", m.n}, {"cell_pairs", groups.size()}};
+  const MeanCi m = ForReport(MeanConfidence(per_unit));
+  ordered_json j = {{"mean", m.mean},
+                    {"ci95", m.shown ? ordered_json{m.lo, m.hi} : ordered_json(nullptr)},
+                    {"units", m.n},
+                    {"cell_pairs", groups.size()}};
+  if (!m.shown) j["ci_note"] = kSmallNNote;
+  return j;
 }
 
 // Paired per-unit values of the cells, restricted to units every cell has.
@@ -295,9 +309,10 @@ ordered_json AblationReport(const io::AblationDesign& d,
     if (cells[c].empty()) {
       e["goals_for"] = e["goals_against"] = e["difference"] = nullptr;
     } else {
-      e["goals_for"] = Ci(MeanConfidence(gf));
-      e["goals_against"] = Ci(MeanConfidence(ga));
-      e["difference"] = Ci(PairedDifference(gf, ga));
+      // Goals are counts (an interval never below 0); the difference is paired t.
+      e["goals_for"] = Ci(ForReport(CountRate(gf)));
+      e["goals_against"] = Ci(ForReport(CountRate(ga)));
+      e["difference"] = Ci(ForReport(PairedDifference(gf, ga)));
     }
     list.push_back(e);
   }
@@ -383,12 +398,19 @@ std::string HumanAblation(const ordered_json& r) {
     o << ", " << d["matches_per_cell"].get<int>() << " matches a cell of "
       << d["duration_s"].get<double>() << " s\n";
   }
-  auto ci = [](const ordered_json& x, const char* fmt) {
+  // "mean [lo, hi] unit" or "mean unit (n too small)", each number printed by `num`
+  // after scaling by `scale`.
+  auto ci = [](const ordered_json& x, const char* num, double scale = 1.0, const char* unit = "") {
     if (x.is_null() || x["mean"].is_null()) return std::string("n/a");
-    char buf[96];
-    std::snprintf(buf, sizeof buf, fmt, x["mean"].get<double>(), x["ci95"][0].get<double>(),
-                  x["ci95"][1].get<double>());
-    return std::string(buf);
+    const auto text = [&](double v) {
+      char buf[32];
+      std::snprintf(buf, sizeof buf, num, scale * v);
+      return std::string(buf);
+    };
+    const std::string m = text(x["mean"].get<double>());
+    if (x["ci95"].is_null()) return m + unit + " (" + kSmallNNote + ")";
+    return m + " [" + text(x["ci95"][0].get<double>()) + ", " + text(x["ci95"][1].get<double>()) +
+           "]" + unit;
   };
   auto levels = [](const ordered_json& l) {
     std::string s;
@@ -402,10 +424,13 @@ std::string HumanAblation(const ordered_json& r) {
     std::snprintf(head, sizeof head, "  cell %2d ", c["cell"].get<int>());
     o << head << levels(c["levels"]) << "\n      ";
     if (c.contains("goals_for")) {
-      o << "for " << ci(c["goals_for"], "%.2f [%.2f, %.2f]") << "  against "
-        << ci(c["goals_against"], "%.2f [%.2f, %.2f]") << "  difference "
-        << ci(c["difference"], "%+.2f [%+.2f, %+.2f]") << "  (" << c["matches"].get<int>()
-        << " matches)\n";
+      o << "goals/match for " << ci(c["goals_for"], "%.2f") << ", against "
+        << ci(c["goals_against"], "%.2f") << ", difference " << ci(c["difference"], "%+.2f") << " ("
+        << c["matches"].get<int>() << " matches";
+      if (c.contains("missing") && c["missing"].get<int>() > 0) {
+        o << ", " << c["missing"].get<int>() << " missing";
+      }
+      o << ")\n";
     } else {
       if (c.contains("time_to_posture_s")) {
         const auto& t = c["time_to_posture_s"];
@@ -423,29 +448,37 @@ std::string HumanAblation(const ordered_json& r) {
     }
   }
   auto text = [](const ordered_json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); };
-  auto effects = [&](const char* key, const char* what) {
+  // Success is 0/1 per trial: its effects are printed in percentage points.
+  auto effects = [&](const char* key, const char* what, const char* unit, double scale) {
     if (!r.contains(key)) return;
     o << what << "\n";
     for (const auto& e : r[key]) {
       o << "  " << e["factor"].get<std::string>() << " " << text(e["level"]) << " vs "
-        << text(e["vs"]) << ": " << ci(e, "%+.3f [%+.3f, %+.3f]") << "\n";
+        << text(e["vs"]) << ": " << ci(e, "%+.3f", scale, unit) << "\n";
     }
   };
-  auto interactions = [&](const char* key, const char* what) {
+  auto interactions = [&](const char* key, const char* what, const char* unit, double scale) {
     if (!r.contains(key) || r[key].is_null() || r[key].empty()) return;
     o << what << "\n";
     for (const auto& e : r[key]) {
       o << "  " << e["factors"][0].get<std::string>() << " x " << e["factors"][1].get<std::string>()
         << " (" << text(e["levels"][0]) << ", " << text(e["levels"][1])
-        << "): " << ci(e, "%+.3f [%+.3f, %+.3f]") << "\n";
+        << "): " << ci(e, "%+.3f", scale, unit) << "\n";
     }
   };
-  effects("effects", "main effects on the goal difference (level vs first level, paired 95 %):");
-  interactions("interactions", "two-factor interactions on the goal difference:");
-  effects("effects_time_s", "main effects on the time to posture, s (paired 95 %):");
-  interactions("interactions_time_s", "two-factor interactions on the time to posture, s:");
-  effects("effects_success", "main effects on the success rate (paired 95 %):");
-  interactions("interactions_success", "two-factor interactions on the success rate:");
+  effects("effects",
+          "main effects on the goal difference (level vs first level, paired t 95 % CI):",
+          " goals/match", 1.0);
+  interactions("interactions", "two-factor interactions on the goal difference:", " goals/match",
+               1.0);
+  effects("effects_time_s", "main effects on the time to posture (paired t 95 % CI):", " s", 1.0);
+  interactions("interactions_time_s", "two-factor interactions on the time to posture:", " s", 1.0);
+  effects("effects_success", "main effects on the success rate (paired t 95 % CI):", " %", 100.0);
+  interactions("interactions_success", "two-factor interactions on the success rate:", " %", 100.0);
+  if (r.value("partial", false)) {
+    o << "partial: " << r["missing"].get<int>()
+      << " matches of the design are missing; effects use the matches every cell has\n";
+  }
   return o.str();
 }
 

@@ -62,11 +62,13 @@ struct CellValues {
 
 /// The main effect of each level of each factor against its first level, and (full
 /// factorial) the two-factor interactions, each as a mean over units of paired contrasts
-/// between cells that differ in the factor(s) only, with a 95 % t-interval.
+/// between cells that differ in the factor(s) only, with a 95 % t-interval ("ci95": null
+/// and "ci_note": "n too small" below kMinIntervalN units).
 nlohmann::ordered_json EffectsJson(const io::AblationDesign& d, const CellValues& v);
 
-/// The goal-rate report: design, cells (goals for, against, paired difference with
-/// 95 % intervals), effects and interactions on the goal difference.
+/// The goal-rate report: design, cells (goals for and against with CountRate intervals,
+/// the paired difference with a t-interval; none below kMinIntervalN matches), effects and
+/// interactions on the goal difference.
 nlohmann::ordered_json AblationReport(const io::AblationDesign& d,
                                       const std::vector<std::vector<match::MatchResult>>& cells);
 

@@ -41,6 +41,35 @@ double BetaContinuedFraction(double a, double b, double x) {
   return h;
 }
 
+// P(a, x) by its series (x < a + 1) and Q(a, x) by Lentz's continued fraction (else).
+double GammaSeries(double a, double x) {
+  double sum = 1.0 / a, term = sum;
+  for (int n = 1; n < 1000; ++n) {
+    term *= x / (a + n);
+    sum += term;
+    if (std::fabs(term) < std::fabs(sum) * 1e-16) break;
+  }
+  return sum * std::exp(-x + a * std::log(x) - std::lgamma(a));
+}
+
+double GammaContinuedFraction(double a, double x) {
+  constexpr double kTiny = 1e-300;
+  double b = x + 1.0 - a, c = 1.0 / kTiny, d = 1.0 / b, h = d;
+  for (int i = 1; i < 1000; ++i) {
+    const double an = -i * (i - a);
+    b += 2.0;
+    d = an * d + b;
+    if (std::fabs(d) < kTiny) d = kTiny;
+    c = b + an / c;
+    if (std::fabs(c) < kTiny) c = kTiny;
+    d = 1.0 / d;
+    const double del = d * c;
+    h *= del;
+    if (std::fabs(del - 1.0) < 1e-16) break;
+  }
+  return std::exp(-x + a * std::log(x) - std::lgamma(a)) * h;
+}
+
 void CheckLevel(double level) {
   if (!(level > 0.0 && level < 1.0)) {
     throw std::invalid_argument("confidence level must be in (0, 1)");
@@ -95,6 +124,34 @@ double IncompleteBeta(double a, double b, double x) {
   return 1.0 - front * BetaContinuedFraction(b, a, 1.0 - x) / b;
 }
 
+double IncompleteGammaP(double a, double x) {
+  if (!(a > 0.0)) throw std::invalid_argument("IncompleteGammaP: a must be > 0");
+  if (!(x > 0.0)) return 0.0;
+  if (std::isinf(x)) return 1.0;
+  return x < a + 1.0 ? GammaSeries(a, x) : 1.0 - GammaContinuedFraction(a, x);
+}
+
+double GammaQuantile(double p, double a) {
+  if (!(p > 0.0 && p < 1.0)) throw std::invalid_argument("GammaQuantile: p must be in (0, 1)");
+  if (!(a > 0.0)) throw std::invalid_argument("GammaQuantile: a must be > 0");
+  // Bracket, then bisect: P(a, .) is monotone; the bracket ends are exact multiples.
+  double lo = 0.0, hi = std::max(1.0, a);
+  while (IncompleteGammaP(a, hi) < p) lo = hi, hi *= 2.0;
+  for (int i = 0; i < 300 && hi - lo > 1e-14 * hi; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (IncompleteGammaP(a, mid) < p ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+Interval PoissonExact(double k, double level) {
+  CheckLevel(level);
+  if (!(k >= 0.0) || !std::isfinite(k)) throw std::invalid_argument("PoissonExact: k must be >= 0");
+  const double alpha = 1.0 - level;
+  const double lo = k > 0.0 ? GammaQuantile(0.5 * alpha, k) : 0.0;
+  return {k, lo, GammaQuantile(1.0 - 0.5 * alpha, k + 1.0)};
+}
+
 double StudentTCdf(double t, double df) {
   if (!(df > 0.0)) throw std::invalid_argument("StudentTCdf: df must be > 0");
   const double x = df / (df + t * t);
@@ -142,6 +199,32 @@ MeanCi PairedDifference(const std::vector<double>& a, const std::vector<double>&
   std::vector<double> d(a.size());
   for (std::size_t i = 0; i < a.size(); ++i) d[i] = a[i] - b[i];
   return MeanConfidence(d, level);
+}
+
+MeanCi CountRate(const std::vector<double>& counts, double level) {
+  MeanCi r = MeanConfidence(counts, level);  // n, mean and sd of the sample
+  double total = 0.0;
+  for (double c : counts) {
+    if (!(c >= 0.0)) throw std::invalid_argument("CountRate: counts must be >= 0");
+    total += c;
+  }
+  // Goals are counts: the t-interval's mean - t s / sqrt(n) goes below 0 for rare
+  // goals and few matches. The Garwood interval of the total is exact for Poisson
+  // counts, and our goals are near Poisson (variance / mean 1.02 and 0.87 over 200
+  // truth-mode matches, docs/notes/match.md). Where they are overdispersed the
+  // Poisson interval is too narrow, so the total is scaled by the dispersion
+  // phi = s^2 / mean when above 1 (quasi-Poisson): phi * Garwood(total / phi) / n.
+  // Never narrower than Garwood's; analytic, no resampling, so summaries reproduce.
+  const double phi = r.n >= 2 && r.mean > 0.0 ? std::max(1.0, r.sd * r.sd / r.mean) : 1.0;
+  const Interval g = PoissonExact(total / phi, level);
+  r.lo = phi * g.lo / r.n;
+  r.hi = phi * g.hi / r.n;
+  return r;
+}
+
+MeanCi ForReport(MeanCi m) {
+  m.shown = m.n >= kMinIntervalN;
+  return m;
 }
 
 Interval QuantileInterval(const std::vector<double>& x, double q, double level) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 #include <stdexcept>
 
@@ -19,7 +20,7 @@ SideSummary Side(const std::vector<const TeamResult*>& teams, const std::vector<
     s.controller = teams.front()->controller;
     s.external = teams.front()->external;
   }
-  s.goals_per_match = MeanConfidence(goals);
+  s.goals_per_match = ForReport(CountRate(goals));
   double pos = 0.0;
   for (const TeamResult* t : teams) {
     s.goals += t->goals;
@@ -35,14 +36,20 @@ SideSummary Side(const std::vector<const TeamResult*>& teams, const std::vector<
   return s;
 }
 
-json CiJson(const MeanCi& m) {
-  return {{"n", m.n}, {"mean", R(m.mean)}, {"sd", R(m.sd)}, {"ci95", {R(m.lo), R(m.hi)}}};
+// Names of the two intervals in the JSON (docs/notes/match.md, "Benchmark statistics").
+constexpr const char* kCountMethod = "quasi_poisson_exact";
+constexpr const char* kPairedMethod = "paired_t";
+
+std::string Num(const char* fmt, double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, fmt, v);
+  return buf;
 }
 
 json SideJson(const SideSummary& s) {
   return {{"controller", s.external ? "external" : ChoiceName(s.controller)},
           {"goals", s.goals},
-          {"goals_per_match", CiJson(s.goals_per_match)},
+          {"goals_per_match", IntervalJson(s.goals_per_match, kCountMethod)},
           {"shots", s.shots},
           {"shots_on_target", s.shots_on_target},
           {"shot_accuracy", R(s.shot_accuracy)},
@@ -65,6 +72,8 @@ BenchSummary Summarize(std::vector<MatchResult> records) {
   }
   BenchSummary s;
   s.matches = static_cast<int>(records.size());
+  s.duration_s = records.front().duration_s;
+  s.mode = records.front().mode;
   std::vector<const TeamResult*> home, away;
   std::vector<double> gh, ga;
   int kick_home = 0, kick_away = 0;
@@ -88,7 +97,7 @@ BenchSummary Summarize(std::vector<MatchResult> records) {
   s.away = Side(away, ga);
   s.home.halves_kicked_off = kick_home;
   s.away.halves_kicked_off = kick_away;
-  s.difference = PairedDifference(gh, ga);
+  s.difference = ForReport(PairedDifference(gh, ga));
   s.home_wdl = CountWinDrawLoss(gh, ga);
   return s;
 }
@@ -97,33 +106,67 @@ json ToJson(const BenchSummary& s) {
   json j = {{"matches", s.matches},
             {"home", SideJson(s.home)},
             {"away", SideJson(s.away)},
-            {"difference_home_minus_away", CiJson(s.difference)},
+            {"difference_home_minus_away", IntervalJson(s.difference, kPairedMethod)},
             {"home_wins", s.home_wdl.wins},
             {"draws", s.home_wdl.draws},
-            {"home_losses", s.home_wdl.losses}};
+            {"home_losses", s.home_wdl.losses},
+            {"partial", s.partial},
+            {"missing", s.missing.size()}};
   j["missing_indices"] = s.missing;
   return j;
 }
 
+json IntervalJson(const MeanCi& m, const char* method) {
+  json j = {{"n", m.n}, {"mean", R(m.mean)}, {"sd", R(m.sd)}};
+  if (m.shown) {
+    j["ci95"] = {R(m.lo), R(m.hi)};
+  } else {
+    j["ci95"] = nullptr;
+    j["ci_note"] = kSmallNNote;
+  }
+  j["ci_method"] = method;
+  return j;
+}
+
+std::string IntervalText(const MeanCi& m, const char* num) {
+  if (!m.shown) return Num(num, m.mean) + " (" + kSmallNNote + ")";
+  return Num(num, m.mean) + " [" + Num(num, m.lo) + ", " + Num(num, m.hi) + "]";
+}
+
 std::string HumanSummary(const BenchSummary& s) {
   std::ostringstream o;
-  o.setf(std::ios::fixed);
-  o.precision(2);
-  o << s.matches << " matches\n";
+  o << s.matches << " matches of " << Num("%g", s.duration_s) << " s, " << ChoiceName(s.mode)
+    << " mode"
+    << (s.partial
+            ? " (partial: " + std::to_string(s.missing.size()) + " of the run's matches missing)"
+            : std::string())
+    << "\n";
+  char line[256];
+  std::snprintf(line, sizeof line, "  %-20s %6s  %-24s %6s %10s %9s %11s %11s %10s\n", "side",
+                "goals", "goals/match [95 % CI]", "shots", "on target", "accuracy", "conversion",
+                "possession", "kick-offs");
+  o << line;
   auto side = [&](const char* label, const SideSummary& t) {
-    o << "  " << label << " " << (t.external ? "external" : ChoiceName(t.controller)) << ": "
-      << t.goals << " goals, " << t.goals_per_match.mean << " per match (95 % CI "
-      << t.goals_per_match.lo << " .. " << t.goals_per_match.hi << "), shots " << t.shots
-      << ", on target " << t.shots_on_target << " (accuracy " << 100.0 * t.shot_accuracy
-      << " %), possession " << 100.0 * t.possession << " %\n";
+    const std::string name =
+        std::string(label) + " " + (t.external ? "external" : ChoiceName(t.controller));
+    std::snprintf(
+        line, sizeof line, "  %-20s %6d  %-24s %6d %10d %7.1f %% %9.1f %% %9.1f %% %10d\n",
+        name.c_str(), t.goals, IntervalText(t.goals_per_match).c_str(), t.shots, t.shots_on_target,
+        100.0 * t.shot_accuracy, 100.0 * t.conversion, 100.0 * t.possession, t.halves_kicked_off);
+    o << line;
   };
   side("home", s.home);
   side("away", s.away);
-  o << "  difference (home - away): " << s.difference.mean << " goals per match (95 % CI "
-    << s.difference.lo << " .. " << s.difference.hi << ")\n";
-  o << "  home W/D/L: " << s.home_wdl.wins << "/" << s.home_wdl.draws << "/" << s.home_wdl.losses
-    << "\n";
-  if (!s.missing.empty()) o << "  warning: " << s.missing.size() << " match indices missing\n";
+  o << "  Goals per match: exact Poisson interval (widened when overdispersed); accuracy = on "
+       "target / shots, conversion = goals / shots; kick-offs = halves kicked off.\n";
+  o << "  Home - away: " << IntervalText(s.difference, "%+.2f")
+    << " goals/match (paired t 95 % CI). Home won " << s.home_wdl.wins << ", drew "
+    << s.home_wdl.draws << " and lost " << s.home_wdl.losses << " of " << s.matches
+    << " matches.\n";
+  if (!s.missing.empty()) {
+    o << "  " << s.missing.size() << " of the run's matches are missing (first index "
+      << s.missing.front() << ").\n";
+  }
   return o.str();
 }
 

@@ -20,7 +20,7 @@ using match::MatchResult;
 struct SideSummary {
   ControllerKind controller = ControllerKind::kFuzzy;  ///< motion controller
   bool external = false;                               ///< a team played over the network (serve)
-  MeanCi goals_per_match;      ///< mean goals per match with 95 % t-interval
+  MeanCi goals_per_match;      ///< mean goals per match, 95 % CountRate interval (never < 0)
   int goals = 0;               ///< total goals
   int shots = 0;               ///< total shots
   int shots_on_target = 0;     ///< total shots on target
@@ -32,12 +32,15 @@ struct SideSummary {
 
 /// The benchmark summary.
 struct BenchSummary {
-  int matches = 0;                    ///< records summarised
-  SideSummary home;                   ///< the bench's --home controller
-  SideSummary away;                   ///< the bench's --away controller
-  MeanCi difference;                  ///< paired home - away goals per match
-  WinDrawLoss home_wdl;               ///< home's wins, draws, losses
-  std::vector<std::int64_t> missing;  ///< indices of the run absent (set by the caller)
+  int matches = 0;                         ///< records summarised
+  double duration_s = 0.0;                 ///< seconds per match
+  match::Mode mode = match::Mode::kTruth;  ///< observation source of the matches
+  SideSummary home;                        ///< the bench's --home controller
+  SideSummary away;                        ///< the bench's --away controller
+  MeanCi difference;                       ///< paired home - away goals per match (t-interval)
+  WinDrawLoss home_wdl;                    ///< home's wins, draws, losses
+  std::vector<std::int64_t> missing;       ///< indices of the run absent (set by the caller)
+  bool partial = false;                    ///< merge --partial: a summary of part of the run
 };
 
 /// Summary of the records (any order; duplicates of an index are an error).
@@ -46,7 +49,14 @@ BenchSummary Summarize(std::vector<MatchResult> records);
 /// JSON form of a summary (deterministic).
 nlohmann::ordered_json ToJson(const BenchSummary& s);
 
-/// A human table of the summary.
+/// The JSON form of an interval: {"n", "mean", "sd", "ci95": [lo, hi], "ci_method"}, with
+/// "ci95": null and "ci_note": "n too small" when !m.shown.
+nlohmann::ordered_json IntervalJson(const MeanCi& m, const char* method);
+
+/// "3.80 [3.43, 4.20]" (each number printed with printf's `num`), or "3.80 (n too small)".
+std::string IntervalText(const MeanCi& m, const char* num = "%.2f");
+
+/// A human table of the summary, every figure with its unit.
 std::string HumanSummary(const BenchSummary& s);
 
 /// Parses "i/N" (0 <= i < N); throws std::invalid_argument otherwise.

@@ -26,6 +26,16 @@ SweepOptions ParseSweep(const std::string& spec, const BenchOptions& bench) {
     }
   }
   if (s.values.empty()) throw std::invalid_argument("--sweep: no values");
+  for (double v : s.values) SweepPointOptions(s, v);  // every point valid before any runs
+  // A bump or light step changes the rendered frames only (match.cc re-renders the
+  // camera in vision mode): in truth mode every point would be the same bench.
+  const bool camera_only =
+      s.parameter == SweepParameter::kBump || s.parameter == SweepParameter::kLight;
+  if (camera_only && bench.match.mode != match::Mode::kVision) {
+    throw std::invalid_argument(std::string("--sweep ") + ChoiceName(s.parameter) +
+                                " acts only in --mode vision (this bench is in " +
+                                ChoiceName(bench.match.mode) + " mode)");
+  }
   return s;
 }
 
@@ -87,8 +97,8 @@ std::vector<SweepPoint> RunSweep(const SweepOptions& s) {
     SweepPoint p;
     p.value = v;
     p.summary = Summarize(results);
-    p.ball_rmse_mm = MeanConfidence(ball);
-    p.robot_rmse_mm = MeanConfidence(robot);
+    p.ball_rmse_mm = ForReport(MeanConfidence(ball));
+    p.robot_rmse_mm = ForReport(MeanConfidence(robot));
     const double n = std::max<std::size_t>(1, results.size());
     p.ball_found_rate = found / n;
     p.coasting_share = coast / n;
@@ -102,7 +112,13 @@ nlohmann::ordered_json SweepJson(const SweepOptions& s, const std::vector<SweepP
   nlohmann::ordered_json j = {{"parameter", ChoiceName(s.parameter)},
                               {"points", nlohmann::ordered_json::array()}};
   const auto ci = [](const MeanCi& m) {
-    return nlohmann::ordered_json{{"mean", m.mean}, {"lo", m.lo}, {"hi", m.hi}};
+    nlohmann::ordered_json j = {{"mean", m.mean}, {"ci95", nullptr}};
+    if (m.shown) {
+      j["ci95"] = {m.lo, m.hi};
+    } else {
+      j["ci_note"] = kSmallNNote;
+    }
+    return j;
   };
   for (const auto& p : points) {
     j["points"].push_back({{"value", p.value},

@@ -36,7 +36,7 @@ BenchOptions SweepPointOptions(const SweepOptions& s, double value);
 struct SweepPoint {
   double value = 0.0;             ///< parameter value
   BenchSummary summary;           ///< benchmark summary there
-  MeanCi ball_rmse_mm;            ///< per-match vision ball error (RMS, mm) over the matches
+  MeanCi ball_rmse_mm;            ///< per-match vision ball error (RMS, mm), t-interval
   MeanCi robot_rmse_mm;           ///< per-match vision robot error (RMS, mm)
   double ball_found_rate = 0.0;   ///< mean share of processed frames with the ball found
   double robots_per_frame = 0.0;  ///< mean robot detections per control frame (6: all)
@@ -44,7 +44,8 @@ struct SweepPoint {
 };
 
 /// Parses "noise=0,1,2,4" / "latency=35,70" / "drop=0,0.1" / "bump=0,4" / "light=1,0.5";
-/// throws std::invalid_argument.
+/// throws std::invalid_argument for a bad spec or value, and for bump or light outside
+/// vision mode (they change the camera's frames only: every point would be the same).
 SweepOptions ParseSweep(const std::string& spec, const BenchOptions& bench);
 
 /// Runs the sweep.

@@ -49,12 +49,15 @@ cv::Mat DrawForestPlot(const std::vector<ForestRow>& rows, const std::string& x_
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const ForestRow& r = rows[i];
     const int y = top + row_h * static_cast<int>(i) + row_h / 2;
-    cv::putText(img, r.label, {12, y + 5}, font, 0.45, black, 1, cv::LINE_AA);
-    const bool clear = r.lo > 0.0 || r.hi < 0.0;  // the interval excludes no effect
-    const int thick = clear ? 3 : 1;
-    cv::line(img, {X(r.lo), y}, {X(r.hi), y}, blue, thick, cv::LINE_AA);
-    cv::line(img, {X(r.lo), y - 5}, {X(r.lo), y + 5}, blue, 1, cv::LINE_AA);
-    cv::line(img, {X(r.hi), y - 5}, {X(r.hi), y + 5}, blue, 1, cv::LINE_AA);
+    cv::putText(img, r.interval ? r.label : r.label + " (n too small)", {12, y + 5}, font, 0.45,
+                black, 1, cv::LINE_AA);
+    if (r.interval) {
+      const bool clear = r.lo > 0.0 || r.hi < 0.0;  // the interval excludes no effect
+      const int thick = clear ? 3 : 1;
+      cv::line(img, {X(r.lo), y}, {X(r.hi), y}, blue, thick, cv::LINE_AA);
+      cv::line(img, {X(r.lo), y - 5}, {X(r.lo), y + 5}, blue, 1, cv::LINE_AA);
+      cv::line(img, {X(r.hi), y - 5}, {X(r.hi), y + 5}, blue, 1, cv::LINE_AA);
+    }
     cv::rectangle(img, {X(r.mean) - 4, y - 4}, {X(r.mean) + 4, y + 4}, black, cv::FILLED);
   }
   return img;

@@ -11,10 +11,11 @@ namespace sb::report {
 
 /// One row: an estimate and its interval.
 struct ForestRow {
-  std::string label;  ///< "arrival_cm 1.7 vs 1"
-  double mean = 0.0;  ///< estimate
-  double lo = 0.0;    ///< lower bound
-  double hi = 0.0;    ///< upper bound
+  std::string label;     ///< "arrival_cm 1.7 vs 1"
+  double mean = 0.0;     ///< estimate
+  double lo = 0.0;       ///< lower bound
+  double hi = 0.0;       ///< upper bound
+  bool interval = true;  ///< false: no interval (n too small), the point alone, "(n too small)"
 };
 
 /// The rows top to bottom, intervals whose bounds exclude 0 drawn bold. Throws

@@ -15,7 +15,7 @@ cv::Mat DrawIntervalPlot(const std::vector<IntervalSeries>& series, const std::s
   for (const auto& s : series) {
     for (const auto& p : s.points) {
       xmax = std::max(xmax, p.x);
-      ymax = std::max({ymax, p.hi, p.mean});
+      ymax = std::max({ymax, p.interval ? p.hi : p.mean, p.mean});
     }
   }
   if (xmax <= 0) xmax = 1;
@@ -44,6 +44,14 @@ cv::Mat DrawIntervalPlot(const std::vector<IntervalSeries>& series, const std::s
   cv::putText(img, y_label, {l, 25}, cv::FONT_HERSHEY_SIMPLEX, 0.5, black, 1, cv::LINE_AA);
   const cv::Scalar cols[] = {cv::Scalar(0, 140, 230), cv::Scalar(200, 60, 0),
                              cv::Scalar(40, 160, 40), cv::Scalar(160, 40, 160)};
+  bool bars_missing = false;
+  for (const auto& s : series) {
+    for (const auto& p : s.points) bars_missing = bars_missing || !p.interval;
+  }
+  if (bars_missing) {
+    cv::putText(img, "no bar: n too small", {w - 220, h - 15}, cv::FONT_HERSHEY_SIMPLEX, 0.45,
+                black, 1, cv::LINE_AA);
+  }
   const int n = static_cast<int>(series.size());
   for (int k = 0; k < n; ++k) {
     const cv::Scalar& col = cols[k % 4];
@@ -52,7 +60,7 @@ cv::Mat DrawIntervalPlot(const std::vector<IntervalSeries>& series, const std::s
     std::vector<cv::Point> line;
     for (const auto& p : series[k].points) {
       const int x = X(p.x) + dx;
-      cv::line(img, {x, Y(p.lo)}, {x, Y(p.hi)}, col, 1, cv::LINE_AA);
+      if (p.interval) cv::line(img, {x, Y(p.lo)}, {x, Y(p.hi)}, col, 1, cv::LINE_AA);
       line.emplace_back(x, Y(p.mean));
       cv::circle(img, line.back(), 4, col, -1, cv::LINE_AA);
     }

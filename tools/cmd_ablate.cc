@@ -41,18 +41,25 @@ std::string LevelText(const nlohmann::ordered_json& v) {
 std::vector<report::ForestRow> Rows(const nlohmann::ordered_json& r, const std::string& effects,
                                     const std::string& interactions) {
   std::vector<report::ForestRow> rows;
+  // An estimate without an interval (n too small) is a point without a bar.
+  const auto row = [](std::string label, const nlohmann::ordered_json& e) {
+    const double m = e["mean"].get<double>();
+    const bool ci = !e["ci95"].is_null();
+    return report::ForestRow{std::move(label), m, ci ? e["ci95"][0].get<double>() : m,
+                             ci ? e["ci95"][1].get<double>() : m, ci};
+  };
   for (const auto& e : r[effects]) {
     if (e["mean"].is_null()) continue;
-    rows.push_back(
-        {e["factor"].get<std::string>() + " " + LevelText(e["level"]) + " vs " + LevelText(e["vs"]),
-         e["mean"].get<double>(), e["ci95"][0].get<double>(), e["ci95"][1].get<double>()});
+    rows.push_back(row(
+        e["factor"].get<std::string>() + " " + LevelText(e["level"]) + " vs " + LevelText(e["vs"]),
+        e));
   }
   if (r.contains(interactions) && r[interactions].is_array()) {
     for (const auto& e : r[interactions]) {
-      rows.push_back(
-          {e["factors"][0].get<std::string>() + " x " + e["factors"][1].get<std::string>() + " (" +
-               LevelText(e["levels"][0]) + ", " + LevelText(e["levels"][1]) + ")",
-           e["mean"].get<double>(), e["ci95"][0].get<double>(), e["ci95"][1].get<double>()});
+      rows.push_back(row(e["factors"][0].get<std::string>() + " x " +
+                             e["factors"][1].get<std::string>() + " (" + LevelText(e["levels"][0]) +
+                             ", " + LevelText(e["levels"][1]) + ")",
+                         e));
     }
   }
   return rows;
@@ -90,7 +97,7 @@ void Print(const nlohmann::ordered_json& r, bool json) {
 namespace sb::tools {
 
 int MergeAblation(const std::string& design, const std::vector<std::string>& paths, bool json,
-                  const std::string& plot) {
+                  const std::string& plot, bool partial) {
   namespace fs = std::filesystem;
   io::CheckOutputPath("--plot", plot, {design}, /*image=*/true);
   bench::AblateOptions a;
@@ -122,15 +129,18 @@ int MergeAblation(const std::string& design, const std::vector<std::string>& pat
     r["cells"][k]["missing"] = missing[k].size();
     absent += missing[k].size();
   }
+  if (absent > 0) {
+    std::fprintf(stderr, "merge: %zu matches of the design are missing%s\n", absent,
+                 partial ? " (see each cell's \"missing\"); effects use the matches every "
+                           "cell has"
+                         : "; --partial reports the rest");
+    // A report of part of a design is not the design's: only on request, and marked.
+    if (!partial) return 1;
+  }
+  r["partial"] = absent > 0;
+  r["missing"] = absent;
   WritePlot(plot, r);
   Print(r, json);
-  if (absent > 0) {
-    std::fprintf(stderr,
-                 "merge: %zu matches of the design are missing (see each cell's "
-                 "\"missing\"); effects use the matches every cell has\n",
-                 absent);
-    return 3;
-  }
   return 0;
 }
 

@@ -42,7 +42,7 @@ struct BenchArgs {
 struct MergeArgs {
   std::vector<std::string> files;
   std::string design, plot;
-  bool json = false;
+  bool json = false, partial = false;
 };
 
 void PrintSummary(const bench::BenchSummary& s, bool json) {
@@ -122,7 +122,10 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
       c->add_option("--sweep", a->sweep,
                     "noise=0,1,2,4, latency=35,70, drop=0,0.2, bump=0,4 (px) or light=1,0.5 "
                     "(gain): goal rate per value");
-  auto* o_plot = c->add_option("--plot", a->plot, "sweep: PNG plot");
+  auto* o_plot =
+      c->add_option("--plot", a->plot,
+                    "PNG plot: --sweep, goals per match against the value; --drill posture, the "
+                    "distribution of the time to posture");
   auto* o_vplot = c->add_option("--vision-plot", a->vision_plot,
                                 "sweep: PNG plot of the vision's ball and robot error");
   c->callback([=] {
@@ -275,8 +278,13 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
                 100.0 * r.rate.lo, 100.0 * r.rate.hi);
           }
           if (j.contains("paired_difference")) {
-            std::cout << "paired difference (first - second): " << j["paired_difference"].dump()
-                      << "\n";
+            const auto& pd = j["paired_difference"];
+            std::printf(
+                "paired difference in the goal rate (%s - %s): %+.1f %% (paired t 95 %% %+.1f .. "
+                "%+.1f)\n",
+                res[0].label.c_str(), res[1].label.c_str(),
+                100.0 * pd["first_minus_second"].get<double>(), 100.0 * pd["ci95"][0].get<double>(),
+                100.0 * pd["ci95"][1].get<double>());
           }
         }
         return 0;
@@ -294,8 +302,8 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
           for (const auto& p : points) {
             const auto& h = p.summary.home.goals_per_match;
             const auto& w = p.summary.away.goals_per_match;
-            series[0].points.push_back({p.value, h.mean, h.lo, h.hi});
-            series[1].points.push_back({p.value, w.mean, w.lo, w.hi});
+            series[0].points.push_back({p.value, h.mean, h.lo, h.hi, h.shown});
+            series[1].points.push_back({p.value, w.mean, w.lo, w.hi, w.shown});
           }
           io::WriteImage(a->plot, report::DrawIntervalPlot(series, bench::SweepAxisLabel(s),
                                                            "goals per match (95% CI)"));
@@ -307,8 +315,8 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
           for (const auto& p : points) {
             const auto& e = p.ball_rmse_mm;
             const auto& r = p.robot_rmse_mm;
-            series[0].points.push_back({p.value, e.mean, e.lo, e.hi});
-            series[1].points.push_back({p.value, r.mean, r.lo, r.hi});
+            series[0].points.push_back({p.value, e.mean, e.lo, e.hi, e.shown});
+            series[1].points.push_back({p.value, r.mean, r.lo, r.hi, r.shown});
           }
           io::WriteImage(a->vision_plot, report::DrawIntervalPlot(series, bench::SweepAxisLabel(s),
                                                                   "vision error, RMS mm (95% CI)"));
@@ -316,21 +324,25 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
         if (a->json) {
           std::cout << j.dump(2) << "\n";
         } else {
-          std::printf(
-              "%10s  %-28s  %-28s  %-24s\n", ChoiceName(s.parameter),
-              (std::string("home ") + ChoiceName(b.match.yellow_controller) + " goals/match")
-                  .c_str(),
-              (std::string("away ") + ChoiceName(b.match.blue_controller) + " goals/match").c_str(),
-              "difference");
+          const std::string home =
+              std::string("home ") + ChoiceName(b.match.yellow_controller) + ", goals/match";
+          const std::string away =
+              std::string("away ") + ChoiceName(b.match.blue_controller) + ", goals/match";
+          std::printf("sweep of %s: %d matches of %g s at each value, %s mode\n",
+                      bench::SweepAxisLabel(s).c_str(), b.matches, b.match.duration_s,
+                      ChoiceName(b.match.mode));
+          std::printf("  %10s  %-26s  %-26s  %-26s  %s\n", "value", home.c_str(), away.c_str(),
+                      "home - away, goals/match", "ball error, mm");
           for (const auto& p : points) {
-            const auto& h = p.summary.home.goals_per_match;
-            const auto& w = p.summary.away.goals_per_match;
-            const auto& d = p.summary.difference;
-            std::printf(
-                "%10g  %5.2f [%5.2f, %5.2f]          %5.2f [%5.2f, %5.2f]          %5.2f [%5.2f, "
-                "%5.2f]\n",
-                p.value, h.mean, h.lo, h.hi, w.mean, w.lo, w.hi, d.mean, d.lo, d.hi);
+            std::printf("  %10g  %-26s  %-26s  %-26s  %s\n", p.value,
+                        bench::IntervalText(p.summary.home.goals_per_match).c_str(),
+                        bench::IntervalText(p.summary.away.goals_per_match).c_str(),
+                        bench::IntervalText(p.summary.difference, "%+.2f").c_str(),
+                        bench::IntervalText(p.ball_rmse_mm, "%.1f").c_str());
           }
+          std::printf(
+              "  [95 %% CI]: goals per match exact Poisson (widened when overdispersed), the "
+              "difference paired t; ball error: RMS per match, t-interval.\n");
         }
         return 0;
       }
@@ -379,13 +391,18 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
       ->required()
       ->check(CLI::ExistingPath);
   mc->add_flag("--json", m->json, "print the summary as JSON");
+  mc->add_flag("--partial", m->partial,
+               "summarise even with matches of the run missing (marked \"partial\"); without "
+               "it a merge with missing matches exits 1");
   auto* o_design = mc->add_option("--design", m->design,
                                   "the files are cells of this ablation design: print its report")
                        ->check(CLI::ExistingFile);
   auto* o_mplot = mc->add_option("--plot", m->plot, "with --design: PNG forest plot");
   mc->callback([=] {
     *run = [=]() -> int {
-      if (o_design->count()) return MergeAblation(m->design, m->files, m->json, m->plot);
+      if (o_design->count()) {
+        return MergeAblation(m->design, m->files, m->json, m->plot, m->partial);
+      }
       Refuse(o_mplot->count() > 0, "--plot applies to merge --design only");
       for (const auto& f : m->files) {
         Refuse(std::filesystem::is_directory(f), f + ": a folder (ablation cells need --design)");
@@ -395,12 +412,16 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
       std::vector<std::int64_t> missing = bench::CheckRecords(all);
       std::vector<match::MatchResult> results;
       for (auto& s : all) results.push_back(std::move(s.record.result));
-      const bench::BenchSummary s = SummaryOf(std::move(results), missing);
-      PrintSummary(s, m->json);
       if (!missing.empty()) {
-        std::fprintf(stderr, "merge: %zu of the run's matches are missing (first: %lld)\n",
-                     missing.size(), static_cast<long long>(missing.front()));
+        std::fprintf(stderr, "merge: %zu of the run's matches are missing (first: %lld)%s\n",
+                     missing.size(), static_cast<long long>(missing.front()),
+                     m->partial ? "; partial summary" : "; --partial summarises the rest");
+        // A summary of part of a run is not the run's: only on request, and marked.
+        if (!m->partial) return 1;
       }
+      bench::BenchSummary s = SummaryOf(std::move(results), missing);
+      s.partial = !missing.empty();
+      PrintSummary(s, m->json);
       return 0;
     };
   });

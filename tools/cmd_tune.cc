@@ -15,6 +15,40 @@
 namespace sb::tools {
 namespace {
 
+// What the objective measures, with its unit, and a value of it in that unit.
+struct ObjectiveUnit {
+  const char* what;
+  const char* unit;
+  double scale;
+};
+
+ObjectiveUnit UnitOf(bench::TuneObjective o) {
+  switch (o) {
+    case bench::TuneObjective::kPosture:
+      return {"mean time to posture", "s", 1.0};
+    case bench::TuneObjective::kShoot:
+      return {"shooting-drill failure rate", "%", 100.0};
+    case bench::TuneObjective::kGoals:
+      return {"minus the goal difference against the other controller", "goals/match", 1.0};
+  }
+  return {"objective", "", 1.0};
+}
+
+// The unit of a tuned parameter (bench/tune.cc's names; controller/subcontrollers.h).
+const char* ParameterUnit(const std::string& name) {
+  if (name == "k_d") return "(cm/s)/cm";
+  if (name == "k_a" || name == "k_a_turn") return "(cm/s)/deg";
+  const auto ends = [&](const std::string& tail) {
+    return name.size() >= tail.size() &&
+           name.compare(name.size() - tail.size(), tail.size(), tail) == 0;
+  };
+  if (ends("_cmps")) return "cm/s";
+  if (ends("_cm")) return "cm";
+  if (ends("_deg")) return "deg";
+  if (ends("_per_s")) return "1/s";
+  return "";
+}
+
 struct TuneArgs {
   bench::TuneOptions t;
   std::string out;
@@ -29,7 +63,10 @@ void AddTuneCommand(CLI::App& app, Handler* run) {
   a->t.base.duration_s = 60.0;  // goals objective: one-minute matches
   CLI::App* c = app.add_subcommand(
       "tune", "Optimise one controller's parameters (NLopt BOBYQA) with a fixed budget");
-  AddChoiceOption(c, "--controller", &a->t.kind, "the controller to tune")->required();
+  // Required: no default to print (AddChoiceOption's help names one).
+  AddChoiceOption(c, "--controller", &a->t.kind, "")
+      ->required()
+      ->description("the controller to tune (" + ChoiceList<match::ControllerKind>() + ")");
   AddChoiceOption(c, "--objective", &a->t.objective, "what is minimised");
   AddChoiceOption(c, "--plant", &a->t.plant, "posture objective: where the robot moves");
   c->add_option("--budget", a->t.budget, "objective evaluations (default 200), the same for both")
@@ -95,16 +132,25 @@ void AddTuneCommand(CLI::App& app, Handler* run) {
       if (a->json) {
         std::cout << j.dump(2) << "\n";
       } else {
-        std::printf("tuned %s for %s: %zu free parameters, %d evaluations (%s)\n",
-                    ChoiceName(a->t.kind), ChoiceName(a->t.objective), r.parameters.size(),
-                    r.evaluations, r.stop_reason.c_str());
+        const ObjectiveUnit u = UnitOf(a->t.objective);
+        std::printf(
+            "Tuned the %s controller for the %s objective (%s, %s; lower is better): %zu free "
+            "parameters, %d evaluations, stopped: %s.\n",
+            ChoiceName(a->t.kind), ChoiceName(a->t.objective), u.what, u.unit, r.parameters.size(),
+            r.evaluations, r.stop_reason.c_str());
+        std::printf("  %-18s %10s %10s  %-11s %s\n", "parameter", "paper", "tuned", "unit",
+                    "bounds");
         for (std::size_t i = 0; i < r.parameters.size(); ++i) {
-          std::printf("  %-18s paper %8.4f -> tuned %8.4f\n", r.parameters[i].name.c_str(),
-                      r.parameters[i].start, r.best[i]);
+          const auto& p = r.parameters[i];
+          std::printf("  %-18s %10.4f %10.4f  %-11s [%g, %g]\n", p.name.c_str(), p.start, r.best[i],
+                      ParameterUnit(p.name), p.lo, p.hi);
         }
-        std::printf("  objective, training seeds: %.4f -> %.4f; held-out seeds: %.4f -> %.4f\n",
-                    r.train_start, r.train_best, r.test_start, r.test_best);
-        std::printf("  wrote %s\n", a->out.c_str());
+        std::printf(
+            "  %s, paper -> tuned: training seeds %.4f -> %.4f %s, held-out seeds %.4f -> "
+            "%.4f %s\n",
+            u.what, u.scale * r.train_start, u.scale * r.train_best, u.unit, u.scale * r.test_start,
+            u.scale * r.test_best, u.unit);
+        std::printf("  Wrote %s.\n", a->out.c_str());
       }
       return 0;
     };

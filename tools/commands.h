@@ -88,9 +88,9 @@ void AddBenchCommands(CLI::App& app, Handler* run);
 /// Adds `soccerbench ablate`.
 void AddAblateCommand(CLI::App& app, Handler* run);
 /// `merge --design D PATHS`: an ablation's cell files (or folders of them) into its
-/// report; exit 3 when matches are missing.
+/// report; exit 1 when matches are missing unless `partial` (the report then says so).
 int MergeAblation(const std::string& design, const std::vector<std::string>& paths, bool json,
-                  const std::string& plot);
+                  const std::string& plot, bool partial);
 /// Adds `soccerbench tune`.
 void AddTuneCommand(CLI::App& app, Handler* run);
 /// Adds `soccerbench serve` and `soccerbench client` (FIRASim / VSSReferee protocol).

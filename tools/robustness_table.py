@@ -15,24 +15,33 @@ def rows(paths):
             sweep = json.load(f)
         for p in sweep["points"]:
             s, v = p["summary"], p["vision"]
+            # Below 10 matches a point has no interval ("ci95": null, "n too small").
+            h = s["home"]["goals_per_match"]["ci95"] or [None, None]
+            w = s["away"]["goals_per_match"]["ci95"] or [None, None]
             yield {
                 "parameter": sweep["parameter"],
                 "value": p["value"],
                 "matches": s["matches"],
                 "home": s["home"]["controller"],
                 "home_goals": s["home"]["goals_per_match"]["mean"],
-                "home_lo": s["home"]["goals_per_match"]["ci95"][0],
-                "home_hi": s["home"]["goals_per_match"]["ci95"][1],
+                "home_lo": h[0],
+                "home_hi": h[1],
                 "away": s["away"]["controller"],
                 "away_goals": s["away"]["goals_per_match"]["mean"],
-                "away_lo": s["away"]["goals_per_match"]["ci95"][0],
-                "away_hi": s["away"]["goals_per_match"]["ci95"][1],
+                "away_lo": w[0],
+                "away_hi": w[1],
                 "ball_rmse_mm": v["ball_rmse_mm"]["mean"],
                 "robot_rmse_mm": v["robot_rmse_mm"]["mean"],
                 "ball_found_rate": v["ball_found_rate"],
                 "robots_per_frame": v["robots_per_frame"],
                 "coasting_share": v["coasting_share"],
             }
+
+
+def interval(mean, lo, hi):
+    if lo is None:
+        return "{:.2f} (n too small)".format(mean)
+    return "{:.2f} [{:.2f}, {:.2f}]".format(mean, lo, hi)
 
 
 def main():
@@ -52,8 +61,8 @@ def main():
           "| coasting |")
     print("|---|---|---|---|---|---|---|---|---|---|")
     for r in table:
-        home = "{:.2f} [{:.2f}, {:.2f}]".format(r["home_goals"], r["home_lo"], r["home_hi"])
-        away = "{:.2f} [{:.2f}, {:.2f}]".format(r["away_goals"], r["away_lo"], r["away_hi"])
+        home = interval(r["home_goals"], r["home_lo"], r["home_hi"])
+        away = interval(r["away_goals"], r["away_lo"], r["away_hi"])
         if r["home"] != "fuzzy":  # label columns by controller, whichever side it played
             home, away = away, home
         print("| {} | {:g} | {} | {} | {} | {:.1f} | {:.1f} | {:.1%} | {:.2f} | {:.1%} |".format(

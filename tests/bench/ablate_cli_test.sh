@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # `ablate` from the command line: two shards merged with `merge --design` give the
 # report of one run; --resume plays nothing more; a forest plot is written; a half-merged
-# design exits 3 and names what is missing; a bad design exits 2 with file:line and
+# design exits 1 and counts what is missing (--partial: a report marked partial); a bad design exits 2 with file:line and
 # leaves no output. Usage: ablate_cli_test.sh SOCCERBENCH
 set -euo pipefail
 bin="$1"
@@ -29,19 +29,34 @@ for c in b["cells"]:
 assert a["cells"] == b["cells"], "cells differ"
 assert a["effects"] == b["effects"] and a["interactions"] == b["interactions"], "effects differ"
 assert len(a["cells"]) == 4 and len(a["effects"]) == 2 and len(a["interactions"]) == 1
-for e in a["effects"]:
-    assert e["ci95"][0] <= e["mean"] <= e["ci95"][1], e
+# 4 matches a cell: every interval is left out, "n too small".
+for e in a["effects"] + a["interactions"]:
+    assert e["ci95"] is None and e["ci_note"] == "n too small", e
+for c in a["cells"]:
+    for k in ("goals_for", "goals_against", "difference"):
+        assert c[k]["ci95"] is None and c[k]["ci_note"] == "n too small" and c[k]["n"] == 4, c
+assert b["partial"] is False and b["missing"] == 0, b
 PY
+"$bin" ablate "$dir/d.yaml" --out "$dir/one" --resume > "$dir/one.txt"
+grep -q "goals/match for .* (n too small)" "$dir/one.txt"
+grep -q "^  motion fuzzy vs proportional: [-+][0-9.]* goals/match (n too small)$" "$dir/one.txt"
 # Resuming a finished run plays nothing and reports the same.
 "$bin" ablate "$dir/d.yaml" --json --out "$dir/one" --resume > "$dir/again.json"
 cmp "$dir/one.json" "$dir/again.json"
-# Half of the shards: exit 3, the missing matches named.
+# Half of the shards: exit 1 and no report, the missing matches counted ...
 set +e
-"$bin" merge --design "$dir/d.yaml" "$dir"/sh/cell-0*.shard-0of2.jsonl --json > "$dir/half.json" 2> "$dir/half.err"
+"$bin" merge --design "$dir/d.yaml" "$dir"/sh/cell-0*.shard-0of2.jsonl --json --plot "$dir/half.png" > "$dir/half.json" 2> "$dir/half.err"
 rc=$?
 set -e
-test "$rc" -eq 3
-grep -q "matches of the design are missing" "$dir/half.err"
+test "$rc" -eq 1
+test ! -s "$dir/half.json"
+test ! -e "$dir/half.png"
+grep -q "8 matches of the design are missing; --partial" "$dir/half.err"
+# ... with --partial, exit 0 and a report marked partial.
+"$bin" merge --design "$dir/d.yaml" "$dir"/sh/cell-0*.shard-0of2.jsonl --json --partial > "$dir/half.json" 2> /dev/null
+python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); assert j["partial"] is True and j["missing"] == 8 and all(c["missing"] == 2 for c in j["cells"]), j' "$dir/half.json"
+"$bin" merge --design "$dir/d.yaml" "$dir"/sh/cell-0*.shard-0of2.jsonl --partial > "$dir/half.txt" 2> /dev/null
+grep -q "^partial: 8 matches of the design are missing" "$dir/half.txt"
 # A bad design: exit 2, file:line:key, no output folder.
 printf 'factors:\n  motion: [fuzzy, proportional]\n  fuzzy_backward: [true, false]\n' > "$dir/bad.yaml"
 set +e

@@ -26,11 +26,11 @@ TEST_F(AblateTest, EffectsAndInteractionsAreThePairedContrasts) {
   const io::AblationDesign d = Design("  latency_ms: [35, 70]\n  period_ms: [35, 30]\n");
   ASSERT_EQ(d.cells.size(), 4u);
   CellValues v;
-  for (std::int64_t u = 0; u < 5; ++u) v.units.push_back(u);
+  for (std::int64_t u = 0; u < 10; ++u) v.units.push_back(u);
   for (const io::AblationCell& c : d.cells) {
     const double a = c.levels[0], b = c.levels[1];
     std::vector<double> row;
-    for (std::int64_t u = 0; u < 5; ++u) {
+    for (std::int64_t u = 0; u < 10; ++u) {
       // Unit noise shared by every cell (common random numbers) cancels in the contrasts;
       // a small unit-by-a term gives the interval a width.
       row.push_back(1 + 2 * a + 3 * b + 4 * a * b + 10.0 * u + 0.1 * a * (u % 2));
@@ -39,11 +39,11 @@ TEST_F(AblateTest, EffectsAndInteractionsAreThePairedContrasts) {
   }
   const nlohmann::ordered_json j = EffectsJson(d, v);
   ASSERT_EQ(j["effects"].size(), 2u);
-  // Main effect of a, averaged over b: 2 + 4/2 (+ the mean of 0.1 (u % 2) = 0.04).
+  // Main effect of a, averaged over b: 2 + 4/2 (+ the mean of 0.1 (u % 2) = 0.05).
   EXPECT_EQ(j["effects"][0]["factor"], "latency_ms");
-  EXPECT_NEAR(j["effects"][0]["mean"].get<double>(), 4.04, 1e-12);
-  EXPECT_LT(j["effects"][0]["ci95"][0].get<double>(), 4.04);
-  EXPECT_GT(j["effects"][0]["ci95"][1].get<double>(), 4.04);
+  EXPECT_NEAR(j["effects"][0]["mean"].get<double>(), 4.05, 1e-12);
+  EXPECT_LT(j["effects"][0]["ci95"][0].get<double>(), 4.05);
+  EXPECT_GT(j["effects"][0]["ci95"][1].get<double>(), 4.05);
   EXPECT_NEAR(j["effects"][1]["mean"].get<double>(), 3.0 + 2.0, 1e-12);
   EXPECT_EQ(j["effects"][1]["cell_pairs"], 2);
   // The interaction is exactly 4 in every unit: a zero-width interval.
@@ -107,7 +107,13 @@ TEST_F(AblateTest, EveryCellPlaysTheSameSeedsAndItsReportCountsItsGoals) {
     for (const auto& m : cells[k]) gf += m.home.goals, ga += m.away.goals;
     EXPECT_NEAR(r["cells"][k]["goals_for"]["mean"].get<double>(), gf / 4, 1e-12);
     EXPECT_NEAR(r["cells"][k]["goals_against"]["mean"].get<double>(), ga / 4, 1e-12);
+    // 4 matches: no interval, said so.
+    EXPECT_TRUE(r["cells"][k]["goals_for"]["ci95"].is_null());
+    EXPECT_EQ(r["cells"][k]["goals_for"]["ci_note"], "n too small");
+    EXPECT_TRUE(r["cells"][k]["difference"]["ci95"].is_null());
   }
+  EXPECT_TRUE(r["effects"][0]["ci95"].is_null());
+  EXPECT_EQ(r["effects"][0]["ci_note"], "n too small");
   double eff = 0;
   for (std::size_t i = 0; i < 4; ++i) {
     eff += (cells[1][i].home.goals - cells[1][i].away.goals) -

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # A benchmark split into 2 shards and merged gives exactly the summary and the
 # records (minus "timing") of one run; --jobs 2 gives those of --jobs 1; shards
-# hold whole swapped pairs; merge refuses records of another run and reports
-# missing matches. Usage: shard_merge_test.sh SOCCERBENCH MODE DURATION_S
+# hold whole swapped pairs; merge refuses records of another run, and with matches
+# missing exits 1 unless --partial (then the summary says "partial"). Usage: shard_merge_test.sh SOCCERBENCH MODE DURATION_S
 set -euo pipefail
 bin="$1"
 mode="$2"
@@ -25,11 +25,22 @@ test "$(py indices "$dir/s1.jsonl")" = "2 3"
 diff "$dir/one.json" "$dir/two.json"
 py same "$dir/all.jsonl" "$dir/j2.jsonl"
 py same "$dir/all.jsonl" <(cat "$dir/s0.jsonl" "$dir/s1.jsonl")
-# One shard alone: merge lists the missing matches, including those after the highest.
+# The complete merge says it is not partial.
+python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); assert j["partial"] is False and j["missing"] == 0, j' "$dir/merged.json"
+# One shard alone: exit 1 and no summary, naming how many are missing ...
+set +e
 "$bin" merge "$dir/s0.jsonl" --json > "$dir/half.json" 2> "$dir/half.err"
-grep -q '"missing_indices": \[' "$dir/half.json"
-python3 -c 'import json,sys; m=json.load(open(sys.argv[1]))["missing_indices"]; assert m == [2, 3], m' "$dir/half.json"
-grep -q "2 of the run's matches are missing" "$dir/half.err"
+rc=$?
+set -e
+test "$rc" -eq 1
+test ! -s "$dir/half.json"
+grep -q "2 of the run's matches are missing (first: 2); --partial" "$dir/half.err"
+# ... and with --partial exit 0, a summary marked partial listing the missing matches,
+# those after the highest included.
+"$bin" merge "$dir/s0.jsonl" --json --partial > "$dir/half.json" 2> "$dir/half.err"
+python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); assert j["missing_indices"] == [2, 3] and j["partial"] is True and j["missing"] == 2 and j["matches"] == 2, j' "$dir/half.json"
+"$bin" merge "$dir/s0.jsonl" --partial > "$dir/half.txt" 2> /dev/null
+grep -q "partial: 2 of the run's matches missing" "$dir/half.txt"
 # Records of another run (a different latency) are refused, naming the difference.
 py retime "$dir/s1.jsonl" latency_ms 70 > "$dir/other.jsonl"
 set +e

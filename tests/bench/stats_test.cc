@@ -5,6 +5,7 @@
 #include "common/rng.h"
 
 #include <cmath>
+#include <random>
 #include <stdexcept>
 
 namespace sb::bench {
@@ -111,6 +112,106 @@ TEST(StatsTest, QuantileIntervalUsesTheBinomialOrderStatistics) {
   }
   EXPECT_NEAR(in / 2000.0, 0.95, 0.02);
   EXPECT_THROW(QuantileInterval({}, 0.5), std::invalid_argument);
+}
+
+TEST(StatsTest, IncompleteGammaMatchesClosedForms) {
+  for (double x : {0.1, 0.7, 1.0, 2.5, 6.0, 15.0}) {
+    EXPECT_NEAR(IncompleteGammaP(1.0, x), 1.0 - std::exp(-x), 1e-13) << x;
+    EXPECT_NEAR(IncompleteGammaP(2.0, x), 1.0 - std::exp(-x) * (1.0 + x), 1e-13) << x;
+    EXPECT_NEAR(IncompleteGammaP(0.5, x), std::erf(std::sqrt(x)), 1e-13) << x;
+  }
+  EXPECT_EQ(IncompleteGammaP(3.0, 0.0), 0.0);
+  // The quantile inverts it: the exponential's median is ln 2.
+  EXPECT_NEAR(GammaQuantile(0.5, 1.0), std::log(2.0), 1e-12);
+  EXPECT_NEAR(IncompleteGammaP(7.5, GammaQuantile(0.9, 7.5)), 0.9, 1e-12);
+  EXPECT_THROW(GammaQuantile(0.0, 1.0), std::invalid_argument);
+}
+
+TEST(StatsTest, PoissonExactMatchesGarwoodTables) {
+  // Exact 95 % limits for a Poisson count k (chi-square tables, halved).
+  const struct {
+    int k;
+    double lo, hi;
+  } table[] = {{0, 0.0, 3.689},    {1, 0.0253, 5.572},  {2, 0.242, 7.225},   {5, 1.623, 11.668},
+               {6, 2.202, 13.059}, {10, 4.795, 18.390}, {20, 12.217, 30.889}};
+  for (const auto& t : table) {
+    const Interval i = PoissonExact(t.k);
+    EXPECT_DOUBLE_EQ(i.estimate, t.k);
+    EXPECT_NEAR(i.lo, t.lo, 1e-3) << t.k;
+    EXPECT_NEAR(i.hi, t.hi, 1e-3) << t.k;
+  }
+  EXPECT_EQ(PoissonExact(0).lo, 0.0);
+  EXPECT_NEAR(PoissonExact(0).hi, -std::log(0.025), 1e-12);  // P(0 | mu) = e^-mu = 2.5 %
+  EXPECT_THROW(PoissonExact(-1), std::invalid_argument);
+}
+
+TEST(StatsTest, CountRateNeverGoesBelowZero) {
+  // 1 goal in each of 10 matches (no spread): Garwood(10) / 10.
+  const MeanCi even = CountRate(std::vector<double>(10, 1.0));
+  EXPECT_DOUBLE_EQ(even.mean, 1.0);
+  EXPECT_NEAR(even.lo, 0.4795, 1e-4);
+  EXPECT_NEAR(even.hi, 1.8390, 1e-4);
+  // No goals in 20 matches: [0, 3.689 / 20], where the t-interval is [0, 0].
+  const MeanCi none = CountRate(std::vector<double>(20, 0.0));
+  EXPECT_EQ(none.lo, 0.0);
+  EXPECT_NEAR(none.hi, 3.689 / 20, 1e-4);
+  // One match with 3 goals in 10: the t-interval goes to -0.38; this one does not.
+  // s^2 = 0.9, mean 0.3: dispersion 3, so Garwood(3 / 3 = 1) * 3 / 10.
+  std::vector<double> rare(10, 0.0);
+  rare[4] = 3;
+  EXPECT_LT(MeanConfidence(rare).lo, -0.3);
+  const MeanCi r = CountRate(rare);
+  EXPECT_NEAR(r.lo, 0.0253 * 0.3, 1e-4);
+  EXPECT_NEAR(r.hi, 5.572 * 0.3, 1e-3);
+  EXPECT_NEAR(r.sd, std::sqrt(0.9), 1e-12);
+  // Overdispersed: 0 x 6, 5 x 4: mean 2, s^2 = 60 / 9, phi = 10 / 3, Garwood(6) * phi / 10.
+  const MeanCi od = CountRate({0, 0, 0, 5, 0, 5, 0, 5, 0, 5});
+  EXPECT_NEAR(od.lo, 2.202 / 3, 1e-3);
+  EXPECT_NEAR(od.hi, 13.059 / 3, 1e-3);
+  EXPECT_THROW(CountRate({1, -1}), std::invalid_argument);
+  EXPECT_THROW(CountRate({}), std::invalid_argument);
+}
+
+TEST(StatsTest, CountRateCoversPoissonAndOverdispersedGoals) {
+  // Goals per match drawn Poisson (mean 3.8) and negative binomial (mean 3.8, variance
+  // 2.5 x the mean, as gamma-mixed Poisson): 20 matches a bench, 2000 benches each. The
+  // interval covers the true rate about 95 % of the time (at least: exact intervals are
+  // conservative), where the unscaled Garwood interval falls short on the overdispersed.
+  Rng rng(11);
+  const double mu = 3.8, phi = 2.5;
+  int poisson_in = 0, nb_in = 0, nb_plain_in = 0;
+  for (int rep = 0; rep < 2000; ++rep) {
+    std::vector<double> p(20), nb(20);
+    std::poisson_distribution<int> pois(mu);
+    std::gamma_distribution<double> mix(mu / (phi - 1.0), phi - 1.0);
+    double total = 0.0;
+    for (int i = 0; i < 20; ++i) {
+      p[i] = pois(rng);
+      nb[i] = std::poisson_distribution<int>(mix(rng))(rng);
+      total += nb[i];
+    }
+    const MeanCi a = CountRate(p), b = CountRate(nb);
+    poisson_in += a.lo <= mu && mu <= a.hi ? 1 : 0;
+    nb_in += b.lo <= mu && mu <= b.hi ? 1 : 0;
+    const Interval g = PoissonExact(total);
+    nb_plain_in += g.lo / 20 <= mu && mu <= g.hi / 20 ? 1 : 0;
+  }
+  EXPECT_GE(poisson_in / 2000.0, 0.94);
+  EXPECT_LE(poisson_in / 2000.0, 0.99);
+  EXPECT_GE(nb_in / 2000.0, 0.93);
+  EXPECT_LT(nb_plain_in / 2000.0, 0.90);
+}
+
+TEST(StatsTest, ReportsShowNoIntervalBelowTenMatches) {
+  EXPECT_EQ(kMinIntervalN, 10);
+  std::vector<double> x = {1, 2, 3, 4, 5, 6, 7, 8, 9};
+  EXPECT_FALSE(ForReport(MeanConfidence(x)).shown);
+  EXPECT_FALSE(ForReport(CountRate(x)).shown);
+  x.push_back(10);
+  EXPECT_TRUE(ForReport(MeanConfidence(x)).shown);
+  EXPECT_TRUE(ForReport(CountRate(x)).shown);
+  // The bare statistics still compute the interval: only reports leave it out.
+  EXPECT_TRUE(MeanConfidence({1, 2}).shown);
 }
 
 }  // namespace

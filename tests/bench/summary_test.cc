@@ -90,6 +90,66 @@ TEST(SummaryTest, SummaryFiguresByHand) {
   EXPECT_EQ(s.away.halves_kicked_off, 4);
 }
 
+TEST(SummaryTest, GoalIntervalsAreExactPoissonAndNeverNegative) {
+  // Ten matches, home 1 goal in each (no spread: Garwood(10) / 10), away a goal in one
+  // only (s^2 = 0.1 = the mean: Garwood(1) / 10; a t-interval would go below 0).
+  std::vector<MatchResult> all;
+  for (int i = 0; i < 10; ++i) all.push_back(Record(i, 1, i == 3 ? 1 : 0));
+  const BenchSummary s = Summarize(all);
+  EXPECT_TRUE(s.home.goals_per_match.shown);
+  EXPECT_NEAR(s.home.goals_per_match.lo, 0.4795, 1e-4);
+  EXPECT_NEAR(s.home.goals_per_match.hi, 1.8390, 1e-4);
+  EXPECT_NEAR(s.away.goals_per_match.lo, 0.00253, 1e-5);
+  EXPECT_NEAR(s.away.goals_per_match.hi, 0.5572, 1e-4);
+  const auto j = ToJson(s);
+  EXPECT_EQ(j["away"]["goals_per_match"]["ci_method"], "quasi_poisson_exact");
+  EXPECT_NEAR(j["away"]["goals_per_match"]["ci95"][0].get<double>(), 0.00253, 1e-5);
+  EXPECT_EQ(j["difference_home_minus_away"]["ci_method"], "paired_t");
+  EXPECT_FALSE(j.contains("ci_note"));
+  EXPECT_EQ(j["partial"], false);
+  EXPECT_EQ(j["missing"], 0);
+  // The text: every figure the README lists, with units, in words, no JSON.
+  const std::string t = HumanSummary(s);
+  EXPECT_NE(t.find("10 matches of 60 s, truth mode"), std::string::npos) << t;
+  EXPECT_NE(t.find("1.00 [0.48, 1.84]"), std::string::npos) << t;
+  EXPECT_NE(t.find("0.10 [0.00, 0.56]"), std::string::npos) << t;
+  for (const char* word : {"goals/match", "accuracy", "conversion", "possession", "kick-offs",
+                           "Home won 9, drew 1 and lost 0 of 10 matches."}) {
+    EXPECT_NE(t.find(word), std::string::npos) << word << "\n" << t;
+  }
+  // Home: 10 goals of 30 shots (conversion 33.3 %), 20 on target (accuracy 66.7 %),
+  // possession 60 %, 10 halves kicked off.
+  EXPECT_NE(t.find("66.7 %"), std::string::npos) << t;
+  EXPECT_NE(t.find("33.3 %"), std::string::npos) << t;
+  EXPECT_NE(t.find("60.0 %"), std::string::npos) << t;
+  EXPECT_EQ(t.find('{'), std::string::npos) << t;
+}
+
+TEST(SummaryTest, BelowTenMatchesTheIntervalIsNTooSmall) {
+  std::vector<MatchResult> all;
+  for (int i = 0; i < 9; ++i) all.push_back(Record(i, i % 3, 1));
+  BenchSummary s = Summarize(all);
+  EXPECT_FALSE(s.home.goals_per_match.shown);
+  EXPECT_FALSE(s.difference.shown);
+  const auto j = ToJson(s);
+  for (const auto& k : {j["home"]["goals_per_match"], j["away"]["goals_per_match"],
+                        j["difference_home_minus_away"]}) {
+    EXPECT_TRUE(k["ci95"].is_null()) << k;
+    EXPECT_EQ(k["ci_note"], "n too small") << k;
+    EXPECT_EQ(k["n"], 9) << k;
+  }
+  const std::string t = HumanSummary(s);
+  EXPECT_NE(t.find("1.00 (n too small)"), std::string::npos) << t;
+  EXPECT_NE(t.find("Home - away: +0.00 (n too small) goals/match"), std::string::npos) << t;
+  EXPECT_EQ(t.find("[0.00, 0.00]"), std::string::npos) << t;
+  // A partial summary says so, in the JSON and the text.
+  s.missing = {9, 10};
+  s.partial = true;
+  EXPECT_EQ(ToJson(s)["partial"], true);
+  EXPECT_EQ(ToJson(s)["missing"], 2);
+  EXPECT_NE(HumanSummary(s).find("(partial: 2 of the run's matches missing)"), std::string::npos);
+}
+
 TEST(SummaryTest, DuplicatesAndMixedRecordsAreRefused) {
   EXPECT_THROW(Summarize({Record(0, 1, 0), Record(0, 1, 0)}), std::invalid_argument);
   EXPECT_THROW(Summarize(std::vector<MatchResult>{}), std::invalid_argument);

@@ -203,5 +203,54 @@ TEST_F(Cli, ScenarioRefusesBadSeedsRatesAndCheckNames) {
   EXPECT_NE(err.find("--seeds"), std::string::npos) << err;
 }
 
+// merge with matches missing: exit 1 and no summary; --partial: exit 0, a summary that
+// says "partial" and how many are missing. A complete merge is not partial.
+TEST_F(Cli, MergeWithMissingMatchesExitsOneUnlessPartial) {
+  std::string out, err;
+  const std::string args = "bench --matches 4 --duration 1 --seed 3 --out ";
+  ASSERT_EQ(Run(args + P("s0.jsonl") + " --shard 0/2", &out, &err), 0) << err;
+  ASSERT_EQ(Run(args + P("s1.jsonl") + " --shard 1/2", &out, &err), 0) << err;
+  EXPECT_EQ(Run("merge " + P("s0.jsonl") + " --json", &out, &err), 1);
+  EXPECT_EQ(out, "");
+  EXPECT_NE(err.find("merge: 2 of the run's matches are missing (first: 2)"), std::string::npos)
+      << err;
+  ASSERT_EQ(Run("merge " + P("s0.jsonl") + " --json --partial", &out, &err), 0) << err;
+  const json half = json::parse(out);
+  EXPECT_EQ(half.at("partial"), true);
+  EXPECT_EQ(half.at("missing"), 2);
+  EXPECT_EQ(half.at("matches"), 2);
+  ASSERT_EQ(Run("merge " + P("s0.jsonl") + " --partial", &out, &err), 0) << err;
+  EXPECT_NE(out.find("2 matches of 1 s, truth mode (partial: 2 of the run's matches missing)"),
+            std::string::npos)
+      << out;
+  ASSERT_EQ(Run("merge " + P("s0.jsonl") + " " + P("s1.jsonl") + " --json", &out, &err), 0) << err;
+  const json all = json::parse(out);
+  EXPECT_EQ(all.at("partial"), false);
+  EXPECT_EQ(all.at("missing"), 0);
+  // 4 matches: no interval, "n too small", in the JSON and the text.
+  EXPECT_TRUE(all.at("home").at("goals_per_match").at("ci95").is_null());
+  EXPECT_EQ(all.at("home").at("goals_per_match").at("ci_note"), "n too small");
+  ASSERT_EQ(Run("merge " + P("s0.jsonl") + " " + P("s1.jsonl"), &out, &err), 0) << err;
+  EXPECT_NE(out.find("(n too small)"), std::string::npos) << out;
+  EXPECT_EQ(out.find('{'), std::string::npos) << out;
+}
+
+// The help says what the commands do: tune's --controller is required with no default,
+// bench --plot names both the sweep and the posture drill.
+TEST_F(Cli, HelpTextsAgreeWithTheCommands) {
+  std::string out, err;
+  ASSERT_EQ(Run("tune --help", &out, &err), 0) << err;
+  const auto line = [&](const std::string& opt) {
+    const auto at = out.find(opt);
+    // The option's entry: up to the next option (its help may wrap).
+    return at == std::string::npos ? std::string() : out.substr(at, out.find("\n  -", at) - at);
+  };
+  const std::string controller = line("--controller");
+  EXPECT_NE(controller.find("REQUIRED"), std::string::npos) << out;
+  EXPECT_EQ(controller.find("default"), std::string::npos) << controller;
+  ASSERT_EQ(Run("bench --help", &out, &err), 0) << err;
+  EXPECT_NE(out.find("--drill posture, the"), std::string::npos) << out;
+}
+
 }  // namespace
 }  // namespace sb
