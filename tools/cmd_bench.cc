@@ -1,5 +1,6 @@
 // `soccerbench bench` (goal-rate benchmark, drill, sweep) and `soccerbench
 // merge` (shards -> the same summary).
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -280,8 +281,8 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
           if (j.contains("paired_difference")) {
             const auto& pd = j["paired_difference"];
             std::printf(
-                "paired difference in the goal rate (%s - %s): %+.1f %% (paired t 95 %% %+.1f .. "
-                "%+.1f)\n",
+                "paired difference in the goal rate (%s - %s): %+.1f percentage points (paired t "
+                "95 %% %+.1f .. %+.1f)\n",
                 res[0].label.c_str(), res[1].label.c_str(),
                 100.0 * pd["first_minus_second"].get<double>(), 100.0 * pd["ci95"][0].get<double>(),
                 100.0 * pd["ci95"][1].get<double>());
@@ -331,12 +332,16 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
           std::printf("sweep of %s: %d matches of %g s at each value, %s mode\n",
                       bench::SweepAxisLabel(s).c_str(), b.matches, b.match.duration_s,
                       ChoiceName(b.match.mode));
-          std::printf("  %10s  %-26s  %-26s  %-26s  %s\n", "value", home.c_str(), away.c_str(),
-                      "home - away, goals/match", "ball error, mm");
+          const std::string diff = "home - away, goals/match";
+          const int wh = static_cast<int>(std::max<std::size_t>(home.size(), 20));
+          const int wa = static_cast<int>(std::max<std::size_t>(away.size(), 20));
+          const int wd = static_cast<int>(diff.size());
+          std::printf("  %10s  %-*s  %-*s  %-*s  %s\n", "value", wh, home.c_str(), wa, away.c_str(),
+                      wd, diff.c_str(), "ball error (RMS), mm");
           for (const auto& p : points) {
-            std::printf("  %10g  %-26s  %-26s  %-26s  %s\n", p.value,
-                        bench::IntervalText(p.summary.home.goals_per_match).c_str(),
-                        bench::IntervalText(p.summary.away.goals_per_match).c_str(),
+            std::printf("  %10g  %-*s  %-*s  %-*s  %s\n", p.value, wh,
+                        bench::IntervalText(p.summary.home.goals_per_match).c_str(), wa,
+                        bench::IntervalText(p.summary.away.goals_per_match).c_str(), wd,
                         bench::IntervalText(p.summary.difference, "%+.2f").c_str(),
                         bench::IntervalText(p.ball_rmse_mm, "%.1f").c_str());
           }

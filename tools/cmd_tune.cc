@@ -20,18 +20,19 @@ struct ObjectiveUnit {
   const char* what;
   const char* unit;
   double scale;
+  int decimals;
 };
 
 ObjectiveUnit UnitOf(bench::TuneObjective o) {
   switch (o) {
     case bench::TuneObjective::kPosture:
-      return {"mean time to posture", "s", 1.0};
+      return {"mean time to posture", "s", 1.0, 3};
     case bench::TuneObjective::kShoot:
-      return {"shooting-drill failure rate", "%", 100.0};
+      return {"shooting-drill failure rate", "%", 100.0, 1};
     case bench::TuneObjective::kGoals:
-      return {"minus the goal difference against the other controller", "goals/match", 1.0};
+      return {"minus the goal difference against the other controller", "goals/match", 1.0, 3};
   }
-  return {"objective", "", 1.0};
+  return {"objective", "", 1.0, 4};
 }
 
 // The unit of a tuned parameter (bench/tune.cc's names; controller/subcontrollers.h).
@@ -145,11 +146,12 @@ void AddTuneCommand(CLI::App& app, Handler* run) {
           std::printf("  %-18s %10.4f %10.4f  %-11s [%g, %g]\n", p.name.c_str(), p.start, r.best[i],
                       ParameterUnit(p.name), p.lo, p.hi);
         }
+        const int d = u.decimals;
         std::printf(
-            "  %s, paper -> tuned: training seeds %.4f -> %.4f %s, held-out seeds %.4f -> "
-            "%.4f %s\n",
-            u.what, u.scale * r.train_start, u.scale * r.train_best, u.unit, u.scale * r.test_start,
-            u.scale * r.test_best, u.unit);
+            "  %s, paper -> tuned: training seeds %.*f -> %.*f %s, held-out seeds %.*f -> "
+            "%.*f %s\n",
+            u.what, d, u.scale * r.train_start, d, u.scale * r.train_best, u.unit, d,
+            u.scale * r.test_start, d, u.scale * r.test_best, u.unit);
         std::printf("  Wrote %s.\n", a->out.c_str());
       }
       return 0;

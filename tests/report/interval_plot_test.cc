@@ -29,5 +29,18 @@ TEST(IntervalPlotTest, DrawsEachSeriesWhereItsValuesAre) {
   EXPECT_EQ(NonWhite(img, {300, Y(1.1) - 3, 100, 6}), 0);
 }
 
+TEST(IntervalPlotTest, APointWithoutAnIntervalHasNoBar) {
+  // One series at y = 1 with a bar to 2 at x = 0, the other point with no interval
+  // (n too small) and a bar that would reach 2 if drawn. ymax = 2 * 1.1.
+  const auto Y = [](double y) { return 360 - static_cast<int>(320 * y / (2.0 * 1.1)); };
+  IntervalSeries s{"s", {{0, 1.0, 0.0, 2.0, true}, {10, 1.0, 0.0, 2.0, false}}};
+  const cv::Mat img = DrawIntervalPlot({s}, "x", "y");
+  // x = 0 sits at 70, x = 10 at 620 (the series is alone: no offset). Above the point, at
+  // y = 1.6, the first bar is drawn and the second is not.
+  EXPECT_GT(NonWhite(img, {68, Y(1.6) - 3, 5, 6}), 0);
+  EXPECT_EQ(NonWhite(img, {616, Y(1.6) - 3, 9, 6}), 0);
+  EXPECT_GT(NonWhite(img, {612, Y(1.0) - 3, 16, 6}), 0);  // the point itself
+}
+
 }  // namespace
 }  // namespace sb::report
