@@ -316,12 +316,13 @@ struct MatchRunner::Impl {
   std::vector<double> ball_err, robot_err, heading_err;
   int processed = 0, ball_found = 0, window_hits = 0, windowed = 0;
   double vision_ms = 0.0;
-  bool want_frames = false;
+  bool want_frames = false;  // the observer wants some camera frames
   // This period, between Sense and Advance.
   bool sensed = false;
+  bool frame_wanted = false;  // ... and this one (windowed rendering is off for it)
   FrameInfo info;
   cv::Mat overlay;
-  cv::Mat raw;  // the camera frame as the vision saw it (only when want_frames)
+  cv::Mat raw;  // the camera frame as the vision saw it (only when frame_wanted)
   controller::Observation obs;
   Commands cmds{};
   Estimates est;
@@ -366,6 +367,7 @@ void MatchRunner::Impl::Sense() {
   info.tick = tick;
   info.time_s = t;
   info.truth = &w;
+  frame_wanted = want_frames && observer->WantsFrameAt(t);
   // Injected faults: a burst starts with probability rate * T per frame (one draw per
   // frame, so the stream does not depend on the state); battery-out flags.
   const Faults& faults = o.faults;
@@ -447,7 +449,7 @@ void MatchRunner::Impl::Sense() {
     // Tracking: render only what the vision will look at; a search that needs
     // more (lost, re-acquiring) gets the full frame, whose pixels are the same.
     const auto windows =
-        cfg.windowed_render && !want_frames ? vis->pipeline.PlannedWindows(hint) : std::nullopt;
+        cfg.windowed_render && !frame_wanted ? vis->pipeline.PlannedWindows(hint) : std::nullopt;
     camera::Frame frame =
         windows ? vis->renderer.RenderWindows(w, *windows) : vis->renderer.Render(w);
     // An injected burst drops a rendered frame, so the renderer's stream stays as without it.
@@ -468,10 +470,12 @@ void MatchRunner::Impl::Sense() {
       for (int i = 0; i < kNumRobots; ++i) {
         if (det->robots[i].found) info.robots_measured[i] = det->robots[i].pose;
       }
-      if (want_frames) {
+      if (frame_wanted) {
         raw = frame.bgr.clone();  // the renderer may reuse its buffer
         overlay = frame.bgr.clone();
-        vis->pipeline.DrawOverlay(overlay, *det);
+        // Windows and marks only: the recorder lays out the labels.
+        vis->pipeline.DrawOverlay(overlay, *det, /*text=*/false);
+        info.pixels.ball_full_frame = det->ball.fallback;
       }
     } else {
       ++res.vision.frames_dropped;
@@ -615,22 +619,18 @@ PeriodEvents MatchRunner::Impl::Advance() {
   ++res.frames;
 
   if (observer) {
-    if (want_frames && !overlay.empty()) {
-      // Predicted ball and each robot's target on top of the pipeline's overlay.
+    if (frame_wanted && !overlay.empty()) {
+      // Where the predicted ball, the targets and the robots' labels go.
       const auto& cal = vis->pipeline.calibration();
       if (obs.ball.valid) {
-        cv::circle(overlay, cal.WorldToImage({obs.ball.pos.x, obs.ball.pos.y, ball_r}), 4,
-                   cv::Scalar(255, 0, 255), 1, cv::LINE_AA);
+        info.pixels.ball_predicted = cal.WorldToImage({obs.ball.pos.x, obs.ball.pos.y, ball_r});
       }
       for (int i = 0; i < kNumRobots; ++i) {
         if (!w.robots[i].active) continue;
-        const cv::Point2d tp = cal.WorldToImage({info.targets[i].x, info.targets[i].y, 0.0});
-        cv::drawMarker(overlay, tp, cv::Scalar(0, 255, 0), cv::MARKER_TILTED_CROSS, 8, 1);
-        if (info.robots_measured[i] && info.phases[i]) {
-          const cv::Point2d rp = cal.WorldToImage(
+        info.pixels.targets[i] = cal.WorldToImage({info.targets[i].x, info.targets[i].y, 0.0});
+        if (info.robots_measured[i]) {
+          info.pixels.robots[i] = cal.WorldToImage(
               {info.robots_measured[i]->x, info.robots_measured[i]->y, cfg.sim.robot.size_m});
-          cv::putText(overlay, info.phases[i], rp + cv::Point2d(8, -8), cv::FONT_HERSHEY_SIMPLEX,
-                      0.33, cv::Scalar(200, 255, 200), 1, cv::LINE_AA);
         }
       }
       info.frame = &overlay;

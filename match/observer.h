@@ -14,6 +14,15 @@
 
 namespace sb::match {
 
+/// Where the overlay's marks go in the camera image (vision mode, set with
+/// FrameInfo::frame): the recorder draws them, so it can lay out their labels.
+struct OverlayPixels {
+  std::optional<cv::Point2d> ball_predicted;                   ///< predicted ball (now + latency)
+  std::array<std::optional<cv::Point2d>, kNumRobots> targets;  ///< each active robot's target
+  std::array<std::optional<cv::Point2d>, kNumRobots> robots;   ///< measured robot tops (labels)
+  bool ball_full_frame = false;  ///< the ball was searched in the full frame (window missed)
+};
+
 /// What the loop knows at one control frame (after vision, prediction and control).
 struct FrameInfo {
   std::int64_t tick = 0;              ///< capture tick
@@ -39,6 +48,7 @@ struct FrameInfo {
   const cv::Mat* frame = nullptr;                   ///< camera frame with overlay (vision
                                                     ///< mode, only when WantsFrames())
   const cv::Mat* raw_frame = nullptr;               ///< the same frame without overlay (as `frame`)
+  OverlayPixels pixels;                             ///< marks to draw on `frame` (as `frame`)
 };
 
 /// Receives the loop's frames and events; every method is optional.
@@ -47,6 +57,9 @@ class MatchObserver {
   virtual ~MatchObserver() = default;
   /// True when the observer needs camera frames with the overlay drawn.
   virtual bool WantsFrames() const { return false; }
+  /// True when it needs the frame captured at `time_s` (asked every frame when
+  /// WantsFrames()); the loop renders only the vision's windows of the others.
+  virtual bool WantsFrameAt(double /*time_s*/) const { return WantsFrames(); }
   /// Once per control frame.
   virtual void OnFrame(const FrameInfo& /*info*/) {}
   /// A goal was counted at `time_s` (ball position just before the restart).
@@ -66,6 +79,13 @@ class ObserverList : public MatchObserver {
   bool WantsFrames() const override {
     for (auto* o : list_) {
       if (o->WantsFrames()) return true;
+    }
+    return false;
+  }
+  /// Any wants this frame.
+  bool WantsFrameAt(double t) const override {
+    for (auto* o : list_) {
+      if (o->WantsFrameAt(t)) return true;
     }
     return false;
   }

@@ -4,6 +4,7 @@ add_library(sb_report
   ecdf_plot.cc
   forest_plot.cc
   interval_plot.cc
+  labels.cc
   trajectory.cc
   video.cc
 )

@@ -1,5 +1,6 @@
 #include "report/trajectory.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -7,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "io/files.h"
+#include "report/labels.h"
 
 namespace sb::report {
 namespace {
@@ -140,7 +142,7 @@ cv::Mat DrawField(const FieldGeometry& f, const FieldView& view) {
 }
 
 void DrawRobot(cv::Mat& img, const FieldGeometry& f, const FieldView& view,
-               const RobotParams& robot, RobotId id, const Pose2& pose) {
+               const RobotParams& robot, RobotId id, const Pose2& pose, TextLayer* text) {
   const double h = 0.5 * robot.size_m, c = std::cos(pose.theta), s = std::sin(pose.theta);
   std::vector<cv::Point> body;
   for (const auto& [dx, dy] : {std::pair{h, h}, {-h, h}, {-h, -h}, {h, -h}}) {
@@ -153,33 +155,67 @@ void DrawRobot(cv::Mat& img, const FieldGeometry& f, const FieldView& view,
   const cv::Point centre = P(view.ToPixel(f, {pose.x, pose.y}));
   const cv::Point nose = P(view.ToPixel(f, {pose.x + c * h, pose.y + s * h}));
   cv::line(img, centre, nose, team, 2, cv::LINE_AA);
-  cv::putText(img, std::to_string(id.id), centre + cv::Point(-4, 5), cv::FONT_HERSHEY_SIMPLEX, 0.4,
-              cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+  TextStyle style;
+  style.scale = 0.4;
+  style.color = cv::Scalar(255, 255, 255);
+  if (text) {
+    text->At(img, std::to_string(id.id), centre + cv::Point(-4, 5), style);
+  } else {
+    cv::putText(img, std::to_string(id.id), centre + cv::Point(-4, 5), cv::FONT_HERSHEY_SIMPLEX,
+                style.scale, style.color, 1, cv::LINE_AA);
+  }
 }
 
-cv::Mat DrawOrbitPlot(const TrajectoryRecorder& rec, const FieldGeometry& f,
-                      const RobotParams& robot, const BallParams& ball, const std::string& title,
-                      double t0, double t1) {
-  const FieldView view;
-  cv::Mat img = DrawField(f, view);
+namespace {
+
+const cv::Scalar kGoalStar(0, 0, 255);
+constexpr double kGoalSlackS = 1e-4;  // below a tick: a goal belongs to the window it ends
+
+cv::Scalar TeamText(TeamColor team) {
+  return team == TeamColor::kYellow ? cv::Scalar(0, 230, 255) : cv::Scalar(255, 140, 40);
+}
+
+std::string Format(const char* fmt, double a) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, fmt, a);
+  return buf;
+}
+
+// The samples in [t0, t1], cut into segments at restarts (no line across a teleport).
+struct Window {
   std::vector<TrajectorySample> samples;
-  std::vector<std::size_t> cuts = {0};
-  {
-    std::size_t b = 0;
-    const auto& all = rec.samples();
-    for (std::size_t j = 0; j < all.size(); ++j) {
-      bool cut = false;
-      while (b < rec.breaks().size() && rec.breaks()[b] <= j) ++b, cut = true;
-      if (all[j].time_s < t0 || all[j].time_s > t1) continue;
-      if (cut && !samples.empty()) cuts.push_back(samples.size());
-      samples.push_back(all[j]);
-    }
+  std::vector<std::size_t> cuts;  // segment k is [cuts[k], cuts[k + 1])
+};
+
+Window Select(const TrajectoryRecorder& rec, double t0, double t1) {
+  Window w;
+  w.cuts = {0};
+  std::size_t b = 0;
+  const auto& all = rec.samples();
+  for (std::size_t j = 0; j < all.size(); ++j) {
+    bool cut = false;
+    while (b < rec.breaks().size() && rec.breaks()[b] <= j) ++b, cut = true;
+    if (all[j].time_s < t0 || all[j].time_s > t1) continue;
+    if (cut && !w.samples.empty()) w.cuts.push_back(w.samples.size());
+    w.samples.push_back(all[j]);
   }
-  cuts.push_back(samples.size());
+  w.cuts.push_back(w.samples.size());
+  return w;
+}
+
+// Orbits, the ball's path (older parts darker when `fade`), predicted ball points,
+// the last poses and the goals of [t0, t1], labelled "G<n> <t> s" beside their star.
+void DrawOrbits(cv::Mat& img, const TrajectoryRecorder& rec, const FieldGeometry& f,
+                const FieldView& view, const RobotParams& robot, const BallParams& ball, double t0,
+                double t1, bool fade, TextLayer& text, double label_scale) {
+  const Window win = Select(rec, t0, t1);
+  const std::vector<TrajectorySample>& samples = win.samples;
   auto px = [&](Vec2 p) { return P(view.ToPixel(f, p)); };
-  // Segments between restarts, so teleports are not drawn as lines.
-  for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
-    const std::size_t a = cuts[k], b = cuts[k + 1];
+  const int thin = 1, thick = view.px_per_m >= 400 ? 2 : 1;
+  const double first = samples.empty() ? 0.0 : samples.front().time_s;
+  const double span = samples.empty() ? 1.0 : std::max(1e-9, samples.back().time_s - first);
+  for (std::size_t k = 0; k + 1 < win.cuts.size(); ++k) {
+    const std::size_t a = win.cuts[k], b = win.cuts[k + 1];
     if (b <= a + 1) continue;
     for (int i = 0; i < kNumRobots; ++i) {
       std::vector<cv::Point> line;
@@ -187,57 +223,234 @@ cv::Mat DrawOrbitPlot(const TrajectoryRecorder& rec, const FieldGeometry& f,
         if (samples[j].active[i])
           line.push_back(px({samples[j].robots[i].x, samples[j].robots[i].y}));
       }
-      if (line.size() > 1) cv::polylines(img, line, false, kOrbit[i], 1, cv::LINE_AA);
+      if (line.size() > 1) cv::polylines(img, line, false, kOrbit[i], thin, cv::LINE_AA);
     }
-    std::vector<cv::Point> ball;
-    for (std::size_t j = a; j < b; ++j) ball.push_back(px(samples[j].ball));
-    cv::polylines(img, ball, false, kBall, 2, cv::LINE_AA);
+    for (std::size_t j = a + 1; j < b; ++j) {
+      // Fading: the ball's path brightens towards the end of the window.
+      const double u = fade ? 0.25 + 0.75 * (samples[j].time_s - first) / span : 1.0;
+      cv::line(img, px(samples[j - 1].ball), px(samples[j].ball), kBall * u, thick + 1,
+               cv::LINE_AA);
+    }
   }
   // Predicted ball points (every third frame keeps the picture readable).
   for (std::size_t j = 0; j < samples.size(); j += 3) {
-    cv::circle(img, px(samples[j].ball_predicted), 2, kPredicted, -1, cv::LINE_AA);
+    cv::circle(img, px(samples[j].ball_predicted), thick, kPredicted, -1, cv::LINE_AA);
   }
-  // Final poses.
   if (!samples.empty()) {
     const auto& last = samples.back();
     for (int i = 0; i < kNumRobots; ++i) {
-      if (last.active[i]) DrawRobot(img, f, view, robot, RobotAt(i), last.robots[i]);
+      if (last.active[i]) DrawRobot(img, f, view, robot, RobotAt(i), last.robots[i], &text);
     }
     cv::circle(img, px(last.ball),
                std::max(2, static_cast<int>(std::lround(ball.radius_m * view.px_per_m))), kBall, -1,
                cv::LINE_AA);
   }
   int n = 0;
-  for (const auto& [t, team, ball] : rec.goals()) {
-    if (t < t0 || t > t1) continue;
-    const cv::Scalar col =
-        team == TeamColor::kYellow ? cv::Scalar(0, 230, 255) : cv::Scalar(255, 80, 0);
-    cv::drawMarker(img, px(ball), cv::Scalar(0, 0, 255), cv::MARKER_STAR, 22, 2, cv::LINE_AA);
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "G%d %s %.1fs", ++n, TeamName(team), t);
-    // Labels go on the side of the marker facing the pitch, so they stay in the picture.
-    const int dx = px(ball).x > img.cols / 2 ? -120 : 12;
-    cv::putText(img, buf, px(ball) + cv::Point(dx, -8 - 14 * ((n - 1) % 3)),
-                cv::FONT_HERSHEY_SIMPLEX, 0.45, col, 1, cv::LINE_AA);
+  for (const auto& [t, team, at] : rec.goals()) {
+    ++n;
+    if (t < t0 || t > t1 + kGoalSlackS) continue;
+    cv::drawMarker(img, px(at), kGoalStar, cv::MARKER_STAR, 22 * thick / 2 + 6, thick, cv::LINE_AA);
+    TextStyle style;
+    style.scale = label_scale;
+    style.color = TeamText(team);
+    style.backdrop = cv::Scalar(40, 40, 40);
+    text.Near(img, "G" + std::to_string(n) + Format(" %.1fs", t), px(at), style);
   }
-  // Title and legend.
-  cv::putText(img, title, {10, 22}, cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(255, 255, 255), 1,
-              cv::LINE_AA);
-  const int y0 = img.rows - 12;
-  int x = 10;
-  auto legend = [&](const cv::Scalar& col, const std::string& text) {
-    cv::line(img, {x, y0 - 4}, {x + 18, y0 - 4}, col, 2, cv::LINE_AA);
-    cv::putText(img, text, {x + 22, y0}, cv::FONT_HERSHEY_SIMPLEX, 0.42, cv::Scalar(230, 230, 230),
-                1, cv::LINE_AA);
-    x += 30 + 8 * static_cast<int>(text.size());
+}
+
+struct Legend {
+  cv::Scalar colour;
+  std::string text;
+  bool star = false;
+};
+
+// The legend entries in one row from `x` at baseline `y`.
+void DrawLegend(cv::Mat& img, TextLayer& text, int x, int y, const std::vector<Legend>& items) {
+  TextStyle style;
+  style.scale = 0.42;
+  for (const Legend& l : items) {
+    if (l.star) {
+      cv::drawMarker(img, {x + 8, y - 4}, l.colour, cv::MARKER_STAR, 12, 2);
+    } else {
+      cv::line(img, {x, y - 4}, {x + 18, y - 4}, l.colour, 2, cv::LINE_AA);
+    }
+    const cv::Rect box = text.Fixed(img, l.text, {x + 22, y}, style);
+    x = box.x + box.width + 14;
+  }
+}
+
+std::vector<Legend> OrbitLegend() {
+  return {{kOrbit[0], "yellow robots"},
+          {kOrbit[3], "blue robots"},
+          {kBall, "ball"},
+          {kPredicted, "predicted ball"},
+          {kGoalStar, "goal", true}};
+}
+
+void Collect(const TextLayer& text, cv::Point offset, std::vector<cv::Rect>* out) {
+  if (!out) return;
+  for (cv::Rect r : text.boxes()) out->push_back(r + offset);
+}
+
+// The ball's share of the frames per 2.5 cm cell, as a heat map over the pitch.
+cv::Mat DrawOccupancy(const TrajectoryRecorder& rec, const FieldGeometry& f, const FieldView& view,
+                      TextLayer& text) {
+  cv::Mat img = DrawField(f, view);
+  const double cell = 0.025;
+  const double x0 = -f.HalfLength() - f.goal_depth_m, y0 = -f.HalfWidth();
+  const int nx = static_cast<int>(std::ceil((f.length_m + 2 * f.goal_depth_m) / cell));
+  const int ny = static_cast<int>(std::ceil(f.width_m / cell));
+  cv::Mat counts(ny, nx, CV_32F, cv::Scalar(0));
+  for (const TrajectorySample& s : rec.samples()) {
+    const int i = static_cast<int>(std::floor((s.ball.x - x0) / cell));
+    const int j = static_cast<int>(std::floor((s.ball.y - y0) / cell));
+    if (i >= 0 && i < nx && j >= 0 && j < ny) counts.at<float>(j, i) += 1.0f;
+  }
+  double hi = 0.0;
+  cv::minMaxLoc(counts, nullptr, &hi);
+  // Log scale: a ball parked at kickoff would otherwise hide everything else.
+  cv::Mat level(ny, nx, CV_8U, cv::Scalar(0));
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      const float c = counts.at<float>(j, i);
+      if (c > 0) {
+        level.at<std::uint8_t>(j, i) = static_cast<std::uint8_t>(
+            std::lround(40.0 + 215.0 * std::log1p(c) / std::log1p(std::max(1.0, hi))));
+      }
+    }
+  }
+  cv::Mat colours;
+  cv::applyColorMap(level, colours, cv::COLORMAP_INFERNO);
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      if (counts.at<float>(j, i) <= 0) continue;
+      const cv::Point a = P(view.ToPixel(f, {x0 + i * cell, y0 + (j + 1) * cell}));
+      const cv::Point b = P(view.ToPixel(f, {x0 + (i + 1) * cell, y0 + j * cell}));
+      const cv::Vec3b c = colours.at<cv::Vec3b>(j, i);
+      cv::rectangle(img, cv::Rect(a, b), cv::Scalar(c[0], c[1], c[2]), cv::FILLED);
+    }
+  }
+  int n = 0;
+  for (const auto& [t, team, at] : rec.goals()) {
+    const cv::Point p = P(view.ToPixel(f, at));
+    cv::drawMarker(img, p, kGoalStar, cv::MARKER_STAR, 12, 1, cv::LINE_AA);
+    TextStyle style;
+    style.scale = 0.35;
+    style.color = TeamText(team);
+    style.backdrop = cv::Scalar(40, 40, 40);
+    text.Near(img, "G" + std::to_string(++n), p, style);
+  }
+  // Colour bar in the top margin, right of the title.
+  const int bar_x = img.cols - 150, bar_w = 80, bar_y = 10;
+  for (int k = 0; k < bar_w; ++k) {
+    const cv::Mat one(1, 1, CV_8U, cv::Scalar(40 + 215 * k / (bar_w - 1)));
+    cv::Mat c;
+    cv::applyColorMap(one, c, cv::COLORMAP_INFERNO);
+    const cv::Vec3b v = c.at<cv::Vec3b>(0, 0);
+    cv::line(img, {bar_x + k, bar_y}, {bar_x + k, bar_y + 10}, cv::Scalar(v[0], v[1], v[2]));
+  }
+  TextStyle small;
+  small.scale = 0.35;
+  const cv::Rect rare = TextBox("rare", {0, 0}, small);
+  text.Fixed(img, "rare", {bar_x - rare.width - 4, bar_y + 10}, small);
+  text.Fixed(img, "often", {bar_x + bar_w + 5, bar_y + 10}, small);
+  return img;
+}
+
+}  // namespace
+
+cv::Mat DrawOrbitPlot(const TrajectoryRecorder& rec, const FieldGeometry& f,
+                      const RobotParams& robot, const BallParams& ball, const std::string& title,
+                      double t0, double t1, std::vector<cv::Rect>* label_boxes) {
+  const FieldView view;
+  cv::Mat img = DrawField(f, view);
+  TextLayer text(cv::Rect(0, 0, img.cols, img.rows));
+  TextStyle title_style;
+  title_style.scale = 0.6;
+  title_style.color = cv::Scalar(255, 255, 255);
+  text.Fixed(img, title, {10, 22}, title_style);
+  DrawLegend(img, text, 10, img.rows - 12, OrbitLegend());
+  DrawOrbits(img, rec, f, view, robot, ball, t0, t1, /*fade=*/false, text, 0.45);
+  Collect(text, {0, 0}, label_boxes);
+  return img;
+}
+
+cv::Mat DrawMatchPlot(const TrajectoryRecorder& rec, const FieldGeometry& f,
+                      const RobotParams& robot, const BallParams& ball, const std::string& title,
+                      std::vector<cv::Rect>* label_boxes) {
+  FieldView view;
+  view.px_per_m = 250.0;
+  const cv::Size panel = view.ImageSize(f);
+  // The windows: the build-up of each of the first kMaxGoalPanels goals.
+  struct Panel {
+    double t0, t1;
+    std::string title;
+    cv::Scalar colour;
   };
-  legend(kOrbit[0], "yellow robots");
-  legend(kOrbit[3], "blue robots");
-  legend(kBall, "ball");
-  legend(kPredicted, "predicted ball");
-  cv::drawMarker(img, {x + 6, y0 - 4}, cv::Scalar(0, 0, 255), cv::MARKER_STAR, 12, 2);
-  cv::putText(img, "goal", {x + 16, y0}, cv::FONT_HERSHEY_SIMPLEX, 0.42, cv::Scalar(230, 230, 230),
-              1, cv::LINE_AA);
+  std::vector<Panel> panels;
+  const auto& goals = rec.goals();
+  const double end = rec.samples().empty() ? 0.0 : rec.samples().back().time_s;
+  const double begin = rec.samples().empty() ? 0.0 : rec.samples().front().time_s;
+  int yellow = 0, blue = 0;
+  double previous = begin;
+  for (std::size_t g = 0; g < goals.size(); ++g) {
+    const auto& [t, team, at] = goals[g];
+    (team == TeamColor::kYellow ? yellow : blue) += 1;
+    if (panels.size() < static_cast<std::size_t>(kMaxGoalPanels)) {
+      char buf[128];
+      std::snprintf(buf, sizeof buf, "G%zu  %.1f s  %s scores  %d : %d", g + 1, t, TeamName(team),
+                    yellow, blue);
+      // Up to the frame before the goal: a frame at its very tick shows the kickoff.
+      panels.push_back(
+          {std::max(t - kGoalWindowS, previous), t - kGoalSlackS, buf, TeamText(team)});
+    }
+    previous = t;
+  }
+  if (panels.empty()) {
+    const double t0 = std::max(begin, end - kGoalWindowS);
+    panels.push_back(
+        {t0, end, Format("no goal: the last %.0f s", end - t0), cv::Scalar(230, 230, 230)});
+  }
+  const int slots = static_cast<int>(panels.size()) + 1;
+  const int cols = std::min(4, slots), rows = (slots + cols - 1) / cols;
+  const int head = 34, foot = 30;
+  cv::Mat img(head + rows * panel.height + foot, cols * panel.width, CV_8UC3,
+              cv::Scalar(60, 60, 60));
+  TextLayer text(cv::Rect(0, 0, img.cols, img.rows));
+  TextStyle title_style;
+  title_style.scale = 0.6;
+  title_style.color = cv::Scalar(255, 255, 255);
+  std::string full = title;
+  if (goals.size() > panels.size() && !goals.empty()) {
+    full += "   (the first " + std::to_string(panels.size()) + " of " +
+            std::to_string(goals.size()) + " goals)";
+  }
+  text.Fixed(img, full, {10, 24}, title_style);
+  DrawLegend(img, text, 10, img.rows - 10, OrbitLegend());
+  TextStyle panel_title;
+  panel_title.scale = 0.45;
+  for (int k = 0; k < slots; ++k) {
+    const cv::Point origin((k % cols) * panel.width, head + (k / cols) * panel.height);
+    TextLayer local(cv::Rect(0, 0, panel.width, panel.height));
+    cv::Mat p;
+    if (k == 0) {
+      p = DrawOccupancy(rec, f, view, local);
+      local.Fixed(p, Format("ball occupancy, whole match (%.0f s)", end - begin), {8, 20},
+                  panel_title);
+    } else {
+      const Panel& s = panels[k - 1];
+      p = DrawField(f, view);
+      TextStyle st = panel_title;
+      st.color = s.colour;
+      local.Fixed(p, s.title, {8, 20}, st);
+      DrawOrbits(p, rec, f, view, robot, ball, s.t0, s.t1, /*fade=*/true, local, 0.35);
+      local.Fixed(p, Format("from %.1f s", s.t0), {8, panel.height - 10}, panel_title);
+    }
+    cv::rectangle(p, cv::Rect(0, 0, p.cols, p.rows), cv::Scalar(90, 90, 90), 1);
+    p.copyTo(img(cv::Rect(origin, panel)));
+    Collect(local, origin, label_boxes);
+  }
+  Collect(text, {0, 0}, label_boxes);
   return img;
 }
 

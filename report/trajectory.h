@@ -71,14 +71,32 @@ struct FieldView {
 /// Draws the pitch (carpet, walls, lines, goals, corner triangles) into a new image.
 cv::Mat DrawField(const FieldGeometry& f, const FieldView& view);
 
-/// Draws a robot (square body, team patch, heading) at its pose.
-void DrawRobot(cv::Mat& img, const FieldGeometry& f, const FieldView& view,
-               const RobotParams& robot, RobotId id, const Pose2& pose);
+class TextLayer;
 
-/// The orbit plot of the frames in [t0, t1]: orbits, ball path, predicted ball
-/// points, goals, legend.
+/// Draws a robot (square body, team patch, heading) at its pose; its id goes
+/// through `text` when given (so it covers no other label).
+void DrawRobot(cv::Mat& img, const FieldGeometry& f, const FieldView& view,
+               const RobotParams& robot, RobotId id, const Pose2& pose, TextLayer* text = nullptr);
+
+/// The orbit plot of the frames in [t0, t1] as one panel (the paper's Figure 5):
+/// orbits, ball path, predicted ball points, goals, legend. `label_boxes` (optional)
+/// receives the box of every text drawn; none covers another.
 cv::Mat DrawOrbitPlot(const TrajectoryRecorder& rec, const FieldGeometry& f,
                       const RobotParams& robot, const BallParams& ball, const std::string& title,
-                      double t0 = 0.0, double t1 = 1e300);
+                      double t0 = 0.0, double t1 = 1e300,
+                      std::vector<cv::Rect>* label_boxes = nullptr);
+
+/// Goal panels of DrawMatchPlot at most, and the seconds before a goal each shows.
+inline constexpr int kMaxGoalPanels = 6;
+inline constexpr double kGoalWindowS = 20.0;
+
+/// The picture of a whole match: the ball's occupancy over all frames (a heat map,
+/// goals marked) beside small orbit panels of the build-up of each of the first
+/// kMaxGoalPanels goals (the kGoalWindowS before it, or from the previous goal when
+/// that was later), each titled with the goal's time, scorer and the score after it;
+/// without a goal, one panel of the last kGoalWindowS. `label_boxes` as DrawOrbitPlot.
+cv::Mat DrawMatchPlot(const TrajectoryRecorder& rec, const FieldGeometry& f,
+                      const RobotParams& robot, const BallParams& ball, const std::string& title,
+                      std::vector<cv::Rect>* label_boxes = nullptr);
 
 }  // namespace sb::report

@@ -1,5 +1,6 @@
 // `soccerbench match`: one match, JSON or human summary, optional trajectory
 // log, orbit plot and video.
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -13,6 +14,7 @@
 #include "io/record.h"
 #include "io/scenario_io.h"
 #include "match/match.h"
+#include "match/runner.h"
 #include "report/trajectory.h"
 #include "report/video.h"
 #include "tools/commands.h"
@@ -30,19 +32,56 @@ struct MatchArgs {
   report::RawCodec raw_codec = report::RawCodec::kHuffyuv;
 };
 
-// "t0:t1" in seconds; the whole match when empty.
-std::pair<double, double> ParseRange(const std::string& text, const char* flag) {
-  std::pair<double, double> r{0.0, 1e300};
-  if (text.empty()) return r;
+// "t0:t1" in seconds within the match [0, duration]; the whole match when empty.
+// Refused before the match is played: a window outside the match, reversed or with
+// a bound that is no finite number would give an empty picture or a 0-frame video.
+std::pair<double, double> ParseRange(const std::string& text, const char* flag, double duration_s) {
+  if (text.empty()) return {0.0, 1e300};
+  const std::string what = std::string(flag) + " " + text + ": ";
   const auto colon = text.find(':');
+  std::pair<double, double> r;
   try {
     if (colon == std::string::npos) throw std::invalid_argument("");
-    r = {std::stod(text.substr(0, colon)), std::stod(text.substr(colon + 1))};
+    std::size_t used0 = 0, used1 = 0;
+    const std::string a = text.substr(0, colon), b = text.substr(colon + 1);
+    r = {std::stod(a, &used0), std::stod(b, &used1)};
+    if (used0 != a.size() || used1 != b.size()) throw std::invalid_argument("");
   } catch (const std::exception&) {
-    throw std::invalid_argument(std::string(flag) + ": expected t0:t1 in seconds");
+    throw io::ConfigError(what + "expected t0:t1 in seconds");
+  }
+  if (!std::isfinite(r.first) || !std::isfinite(r.second)) {
+    throw io::ConfigError(what + "the bounds must be finite numbers of seconds");
+  }
+  if (r.first >= r.second) throw io::ConfigError(what + "t0 must be before t1");
+  char match[64];
+  std::snprintf(match, sizeof match, "%g", duration_s);
+  if (r.first < 0.0 || r.second > duration_s) {
+    throw io::ConfigError(what + "outside the match (0:" + match + " s)");
   }
   return r;
 }
+
+// Goals of a finished match, in order.
+std::vector<double> GoalTimes(const match::MatchResult& r) {
+  std::vector<double> t;
+  for (const match::GoalEvent& g : r.goals) t.push_back(g.time_s);
+  return t;
+}
+
+std::string Seconds(double t) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f", t);
+  return buf;
+}
+
+// Counts the goals up to a time (the replay's check against the first play).
+class GoalCounter : public match::MatchObserver {
+ public:
+  void OnGoal(double time_s, TeamColor /*scorer*/, Vec2 /*ball*/) override {
+    times.push_back(time_s);
+  }
+  std::vector<double> times;
+};
 
 }  // namespace
 
@@ -65,10 +104,16 @@ void AddMatchCommand(CLI::App& app, Handler* run) {
   auto* o_cal = AddChoiceOption(c, "--calibration", &cli->calib_model, "image -> world model");
   c->add_flag("--json", a->json, "print one JSON object");
   c->add_option("--log", a->log, "trajectory CSV, one row per frame");
-  c->add_option("--plot", a->plot, "orbit plot PNG (the paper's Figure 5)");
-  c->add_option("--plot-range", a->plot_range, "plot only t0:t1 seconds");
-  c->add_option("--record", a->record, "video of the frames with overlay (.avi MJPG, .mp4)");
-  c->add_option("--record-range", a->record_range, "record only t0:t1 seconds");
+  c->add_option("--plot", a->plot,
+                "match plot PNG: the ball's occupancy and the 20 s before each of the first six "
+                "goals; with --plot-range one orbit panel (the paper's Figure 5)");
+  c->add_option("--plot-range", a->plot_range, "plot only t0:t1 seconds, as one orbit panel");
+  c->add_option("--record", a->record,
+                "video of the frames with overlay, labels and legend (.avi MJPG, .mp4); not for "
+                "detect --video (use --record-raw)");
+  c->add_option("--record-range", a->record_range,
+                "record only t0:t1 seconds, or 'goals': the 20 s around the first two goals "
+                "(the match is played, then replayed up to the window; no goal: the first 20 s)");
   c->add_option("--record-raw", a->record_raw,
                 "video of the raw camera frames, no overlay (.avi/.mkv; vision mode): frame k "
                 "is row k of --log");
@@ -121,8 +166,16 @@ void AddMatchCommand(CLI::App& app, Handler* run) {
       if (!a->record_raw.empty() && opt.mode != match::Mode::kVision) {
         throw io::ConfigError("--record-raw " + a->record_raw + ": needs --mode vision");
       }
-      const auto [t0, t1] = ParseRange(a->plot_range, "--plot-range");
-      const auto [r0, r1] = ParseRange(a->record_range, "--record-range");
+      if (!a->plot_range.empty() && a->plot.empty()) {
+        throw io::ConfigError("--plot-range applies to --plot only");
+      }
+      if (!a->record_range.empty() && a->record.empty()) {
+        throw io::ConfigError("--record-range applies to --record only");
+      }
+      const auto [t0, t1] = ParseRange(a->plot_range, "--plot-range", opt.duration_s);
+      const bool around_goals = a->record_range == "goals";
+      const auto [r0, r1] = ParseRange(around_goals ? std::string() : a->record_range,
+                                       "--record-range", opt.duration_s);
       match::ObserverList observers;
       std::unique_ptr<report::TrajectoryRecorder> traj;
       if (!a->log.empty() || !a->plot.empty()) {
@@ -139,7 +192,8 @@ void AddMatchCommand(CLI::App& app, Handler* run) {
         video = std::make_unique<report::VideoRecorder>(
             a->record, size, cfg.sim.field, cfg.sim.robot, cfg.sim.ball, 1000.0 / opt.period_ms);
         video->SetTimeRange(r0, r1);
-        observers.Add(video.get());
+        // Around the goals: played first without it, then replayed into the video.
+        if (!around_goals) observers.Add(video.get());
       }
       std::unique_ptr<report::RawVideoRecorder> raw;
       if (!a->record_raw.empty()) {
@@ -152,6 +206,33 @@ void AddMatchCommand(CLI::App& app, Handler* run) {
       rec.run = io::RunJson(opt, seed, 1, config_hash);
       rec.result = match::RunMatch(cfg, seed, observers.empty() ? nullptr : &observers);
       const match::MatchResult& r = rec.result;
+      if (video && around_goals) {
+        // Same seed, same match: replayed only up to the end of the window.
+        const std::vector<double> goals = GoalTimes(r);
+        const auto windows = report::GoalWindows(goals, opt.duration_s);
+        std::string say = "--record-range goals: recording";
+        for (const auto& [w0, w1] : windows) say += " " + Seconds(w0) + ":" + Seconds(w1);
+        say += goals.empty() ? " s (no goal in the match: its first seconds)"
+                             : " s (first goals at " + Seconds(goals[0]) +
+                                   (goals.size() > 1 ? " and " + Seconds(goals[1]) : "") + " s)";
+        std::fprintf(stderr, "%s\n", say.c_str());
+        video->SetTimeRanges(windows);
+        GoalCounter replayed;
+        match::ObserverList replay;
+        replay.Add(video.get());
+        replay.Add(&replayed);
+        match::MatchRunner runner(cfg, seed, &replay);
+        const double stop = windows.back().second;
+        while (!runner.done() && TickToSeconds(runner.world().tick) <= stop) {
+          runner.Sense();
+          runner.Advance();
+        }
+        for (std::size_t k = 0; k < replayed.times.size(); ++k) {
+          if (k >= goals.size() || replayed.times[k] != goals[k]) {
+            throw std::runtime_error("--record-range goals: the replay differs from the match");
+          }
+        }
+      }
       if (video) video->Close();
       if (raw) raw->Close();
       if (traj && !a->log.empty()) report::WriteTrajectoryCsv(a->log, *traj);
@@ -161,8 +242,12 @@ void AddMatchCommand(CLI::App& app, Handler* run) {
                                   std::to_string(r.away.goals) + " blue " +
                                   ChoiceName(opt.blue_controller) + "  (seed " +
                                   std::to_string(seed) + ", " + ChoiceName(opt.mode) + ")";
-        io::WriteImage(a->plot, report::DrawOrbitPlot(*traj, cfg.sim.field, cfg.sim.robot,
-                                                      cfg.sim.ball, title, t0, t1));
+        // A window is one orbit panel; the whole match, its goals and the ball's occupancy.
+        io::WriteImage(a->plot, a->plot_range.empty()
+                                    ? report::DrawMatchPlot(*traj, cfg.sim.field, cfg.sim.robot,
+                                                            cfg.sim.ball, title)
+                                    : report::DrawOrbitPlot(*traj, cfg.sim.field, cfg.sim.robot,
+                                                            cfg.sim.ball, title, t0, t1));
       }
       if (a->json) {
         std::cout << io::ToJson(rec).dump(2) << "\n";

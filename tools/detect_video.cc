@@ -15,6 +15,7 @@
 #include "codec/codec.h"
 #include "common/types.h"
 #include "io/files.h"
+#include "report/video.h"
 #include "vision/pipeline.h"
 
 namespace sb::tools {
@@ -85,6 +86,12 @@ class FrameSource {
       return true;
     }
     if (!cap_.Read(out) || out->empty()) return false;
+    // Our own overlay video: marks, labels and a legend strip drawn over the frames.
+    if (report::HasOverlayTag(*out)) {
+      throw io::ConfigError("--video " + video_ +
+                            ": this is an overlay video (match --record): record with "
+                            "`--record-raw`");
+    }
     if (out->size() != expected_ || out->type() != CV_8UC3) {
       throw io::ConfigError("--video " + video_ + ": frame " + std::to_string(next_) + " is " +
                             SizeText(out->size()) + ", the calibration " + calib_ + " is for " +

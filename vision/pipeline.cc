@@ -152,10 +152,10 @@ Detections VisionPipeline::Process(const cv::Mat& bgr, double time_s,
   return d;
 }
 
-void VisionPipeline::DrawOverlay(cv::Mat& bgr, const Detections& d) const {
+void VisionPipeline::DrawOverlay(cv::Mat& bgr, const Detections& d, bool text) const {
   const cv::Scalar cyan(255, 255, 0), white(255, 255, 255), grey(128, 128, 128);
   if (!d.ball.dynamic_window.empty()) cv::rectangle(bgr, d.ball.dynamic_window, cyan, 1);
-  if (d.ball.fallback) {
+  if (d.ball.fallback && text) {
     cv::putText(bgr, "full-frame search", {8, 18}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cyan, 1);
   }
   if (d.ball.found) {
@@ -173,6 +173,7 @@ void VisionPipeline::DrawOverlay(cv::Mat& bgr, const Detections& d) const {
     const cv::Scalar c = TeamBgr(r.id.team);
     cv::line(bgr, r.px, tip, c, 2, cv::LINE_AA);
     cv::circle(bgr, r.px, 3, c, -1, cv::LINE_AA);
+    if (!text) continue;
     const std::string label =
         std::string(1, r.id.team == TeamColor::kYellow ? 'Y' : 'B') + std::to_string(r.id.id);
     cv::putText(bgr, label, r.px + cv::Point2d(10, -10), cv::FONT_HERSHEY_SIMPLEX, 0.45, white, 1);

@@ -43,8 +43,9 @@ class VisionPipeline {
   std::optional<std::vector<cv::Rect>> PlannedWindows(
       std::optional<cv::Point2d> predicted_ball_px) const;
 
-  /// Draws windows, detections, ids and headings onto a BGR image.
-  void DrawOverlay(cv::Mat& bgr, const Detections& d) const;
+  /// Draws windows, detections, headings and (with `text`) the ids and a
+  /// full-frame-search note onto a BGR image.
+  void DrawOverlay(cv::Mat& bgr, const Detections& d, bool text = true) const;
 
   /// Forgets the last detections (the next frame is a full-frame search).
   void Reset();
