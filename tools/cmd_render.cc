@@ -125,6 +125,13 @@ int RunRender(const RenderOptions& o) {
   options.patterns = ApplyPatternOptions(o.patterns, options.patterns);
   match::MatchConfig config =
       WithPatternFiles(o.patterns, [&] { return match::BuildMatchConfig(options); });
+  // A frame of the match: not after its end (a 0:10 s scenario has no frame at 20 s).
+  if (o.time_s > options.duration_s) {
+    char buf[128];
+    std::snprintf(buf, sizeof buf, "--time %g: beyond the match (%g s%s)", o.time_s,
+                  options.duration_s, o.scenario.empty() ? "" : ", the scenario's duration_s");
+    throw std::invalid_argument(buf);
+  }
   WorldState state = match::InitialWorld(config);
   if (o.time_s > 0) {
     config.options.duration_s = o.time_s;

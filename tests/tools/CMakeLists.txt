@@ -1,7 +1,7 @@
 # The soccerbench CLI end to end: outputs, bad input, exit codes.
 sb_add_test(tools_cli_test
   SOURCES cli_test.cc
-  LIBS nlohmann_json::nlohmann_json OpenCV::imgcodecs OpenCV::core
+  LIBS nlohmann_json::nlohmann_json OpenCV::imgcodecs OpenCV::videoio OpenCV::core
   LABELS tools)
 target_compile_definitions(tools_cli_test PRIVATE SB_SOCCERBENCH="$<TARGET_FILE:soccerbench>"
                            SB_WITH_OSMESA=$<BOOL:${SB_WITH_OSMESA}>)

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
 
 #include <algorithm>
 #include <nlohmann/json.hpp>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "tests/cli_fixture.h"
+#include "tests/csv_table.h"
 
 namespace sb {
 namespace {
@@ -201,6 +203,61 @@ TEST_F(Cli, ScenarioRefusesBadSeedsRatesAndCheckNames) {
   EXPECT_NE(err.find("--seeds 10: "), std::string::npos) << err;
   EXPECT_NE(Run("scenario " + f + " --seeds 0", &out, &err), 0);
   EXPECT_NE(err.find("--seeds"), std::string::npos) << err;
+}
+
+int VideoFrames(const std::string& path) {
+  cv::VideoCapture in(path, cv::CAP_FFMPEG);
+  int n = 0;
+  for (cv::Mat f; in.read(f);) ++n;
+  return n;
+}
+
+// --record-range goals: the match is played, its goals found, and the video holds
+// the frames of the 20 s around the first two (the log's rows in those windows).
+TEST_F(Cli, RecordRangeGoalsRecordsAroundTheFirstTwoGoals) {
+  std::string out, err;
+  ASSERT_EQ(Run("match --mode truth --seed 1 --duration 60 --json --log " + P("log.csv") +
+                    " --record " + P("m.avi") + " --record-range goals",
+                &out, &err),
+            0)
+      << err;
+  const json r = json::parse(out);
+  ASSERT_GE(r.at("goals").size(), 2u) << "seed 1 scores twice in its first 60 s";
+  const double g1 = r["goals"][0]["time_s"], g2 = r["goals"][1]["time_s"];
+  // The windows by the documented rule, from the record's own goals.
+  std::vector<std::pair<double, double>> windows;
+  auto inside = [](double t0, double len) {
+    t0 = std::clamp(t0, 0.0, 60.0 - len);
+    return std::pair<double, double>{t0, t0 + len};
+  };
+  if (g2 - g1 <= 14.0) {
+    windows = {inside(0.5 * (g1 + g2) - 10.0, 20.0)};
+  } else {
+    windows = {inside(g1 - 8.0, 10.0), inside(g2 - 8.0, 10.0)};
+  }
+  int expected = 0;
+  for (const auto& row : testing::ReadCsv(P("log.csv"))) {
+    const double t = testing::Num(row, "time_s");
+    for (const auto& [a, b] : windows) expected += t >= a && t <= b;
+  }
+  EXPECT_GT(expected, 500);
+  EXPECT_EQ(VideoFrames(P("m.avi")), expected);
+  EXPECT_NE(err.find("--record-range goals: recording"), std::string::npos) << err;
+  // The record is the same as without the video (apart from timing).
+  std::string plain;
+  ASSERT_EQ(Run("match --mode truth --seed 1 --duration 60 --json", &plain, &err), 0) << err;
+  json a = r, b = json::parse(plain);
+  a.erase("timing");
+  b.erase("timing");
+  EXPECT_EQ(a, b);
+  // No goal: says so and records the first 20 s.
+  ASSERT_EQ(Run("match --mode truth --seed 1 --duration 3 --record " + P("n.avi") +
+                    " --record-range goals --log " + P("n.csv"),
+                &out, &err),
+            0)
+      << err;
+  EXPECT_NE(err.find("no goal"), std::string::npos) << err;
+  EXPECT_EQ(VideoFrames(P("n.avi")), static_cast<int>(testing::ReadCsv(P("n.csv")).size()));
 }
 
 }  // namespace

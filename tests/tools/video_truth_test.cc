@@ -201,5 +201,52 @@ TEST_F(VideoTruthTest, NamedLandmarksCalibrateATiltedDistortedCamera) {
   }
 }
 
+// Recording 2 s of a vision match: the record is the one without the video (apart
+// from timing) and the vision renders only its windows outside those 2 s; detect
+// --video refuses the overlay video and takes the raw record of the same match.
+TEST_F(VideoTruthTest, RecordKeepsTheMatchAndDetectRefusesTheOverlayVideo) {
+  std::string plain, out, err;
+  ASSERT_EQ(Run("match --mode vision --seed 2 --duration 6 --json", &plain, &err), 0) << err;
+  ASSERT_EQ(Run("match --mode vision --seed 2 --duration 6 --json --record " + P("o.avi") +
+                    " --record-range 2:4 --record-raw " + P("raw.avi"),
+                &out, &err),
+            0)
+      << err;
+  nlohmann::json a = nlohmann::json::parse(plain), b = nlohmann::json::parse(out);
+  const double windowed = b["timing"]["windowed_rate"], alone = a["timing"]["windowed_rate"];
+  a.erase("timing");
+  b.erase("timing");
+  EXPECT_EQ(a, b);
+  // --record-raw wants every frame in full; --record alone only its 2 s of 6.
+  EXPECT_EQ(windowed, 0.0);
+  ASSERT_EQ(Run("match --mode vision --seed 2 --duration 6 --json --record " + P("o.avi") +
+                    " --record-range 2:4",
+                &out, &err),
+            0)
+      << err;
+  const double recorded = nlohmann::json::parse(out)["timing"]["windowed_rate"];
+  EXPECT_GT(recorded, 0.5) << "windowed rendering stays on outside the recorded range";
+  EXPECT_LE(recorded, alone - 0.3) << "and is off inside it";
+  ASSERT_EQ(Run("render --points " + P("pts.yaml"), &out, &err), 0) << err;
+  ASSERT_EQ(Run("calibrate --points " + P("pts.yaml") + " --model camera --out " + P("calib.yaml"),
+                &out, &err),
+            0)
+      << err;
+  EXPECT_EQ(Run("detect --video " + P("o.avi") + " --calib " + P("calib.yaml") + " --csv " +
+                    P("o.csv"),
+                &out, &err),
+            2);
+  EXPECT_NE(err.find("this is an overlay video (match --record): record with `--record-raw`"),
+            std::string::npos)
+      << err;
+  EXPECT_FALSE(std::filesystem::exists(P("o.csv")));
+  ASSERT_EQ(Run("detect --video " + P("raw.avi") + " --calib " + P("calib.yaml") + " --csv " +
+                    P("raw.csv"),
+                &out, &err),
+            0)
+      << err;
+  EXPECT_EQ(ReadCsv(P("raw.csv")).size(), 6000u / 35u + 1u);
+}
+
 }  // namespace
 }  // namespace sb
