@@ -401,8 +401,9 @@ cv::Mat DrawMatchPlot(const TrajectoryRecorder& rec, const FieldGeometry& f,
       std::snprintf(buf, sizeof buf, "G%zu  %.1f s  %s scores  %d : %d", g + 1, t, TeamName(team),
                     yellow, blue);
       // Up to the frame before the goal: a frame at its very tick shows the kickoff.
-      panels.push_back(
-          {std::max(t - kGoalWindowS, previous), t - kGoalSlackS, buf, TeamText(team)});
+      // From just after the previous goal, so its star belongs to its own panel only.
+      panels.push_back({std::max(t - kGoalWindowS, previous + (g > 0 ? kGoalSlackS : 0.0)),
+                        t - kGoalSlackS, buf, TeamText(team)});
     }
     previous = t;
   }

@@ -85,10 +85,11 @@ case "$what" in
   match)
     build soccerbench
     mkdir -p out
-    # The whole match is played and plotted; the video keeps 20 s (two goals of seed 1).
+    # The whole match is played and plotted; the video keeps the 20 s around its first
+    # two goals (the match is replayed up to them; no goal: the first 20 s).
     # JSON to a temporary first, so a failed run leaves no half-written summary.
     if "build/$preset/tools/soccerbench" match --home fuzzy --away proportional --mode vision \
-      --plot out/orbit.png --record out/match.avi --record-range 180:200 --json "$@" \
+      --plot out/orbit.png --record out/match.avi --record-range goals --json "$@" \
       > out/.match.json.tmp; then
       mv out/.match.json.tmp out/match.json
       cat out/match.json

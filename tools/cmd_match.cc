@@ -29,7 +29,7 @@ struct MatchArgs {
   std::uint64_t seed = 1;
   bool json = false, rule_stats = false, check_invariants = false;
   std::string log, plot, record, record_raw, config, plot_range, record_range;
-  report::RawCodec raw_codec = report::RawCodec::kHuffyuv;
+  report::RawCodec raw_codec = report::RawCodec::kFfv1;  // lossless, the smallest
 };
 
 // "t0:t1" in seconds within the match [0, duration]; the whole match when empty.
@@ -117,7 +117,10 @@ void AddMatchCommand(CLI::App& app, Handler* run) {
   c->add_option("--record-raw", a->record_raw,
                 "video of the raw camera frames, no overlay (.avi/.mkv; vision mode): frame k "
                 "is row k of --log");
-  AddChoiceOption(c, "--raw-codec", &a->raw_codec, "codec of --record-raw");
+  AddChoiceOption(
+      c, "--raw-codec", &a->raw_codec,
+      "codec of --record-raw (default ffv1: lossless, 21 % smaller than huffyuv, ~6x slower; "
+      "docs/notes/video.md)");
   c->add_option("--config", a->config, "YAML match config (scenario schema, no expect)");
   auto ctl = std::make_shared<ControllerArgs>();
   AddControllerOptions(c, ctl.get());

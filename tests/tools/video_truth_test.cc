@@ -44,7 +44,7 @@ TEST_F(VideoTruthTest, DetectVideoOnARecordedMatchMatchesTheTruth) {
   const std::string seconds = env ? env : "60";
   std::string out, err;
   ASSERT_EQ(Run("match --mode vision --seed 3 --duration " + seconds + " --log " + P("truth.csv") +
-                    " --record-raw " + P("raw.avi"),
+                    " --record-raw " + P("raw.avi") + " --raw-codec huffyuv",
                 &out, &err),
             0)
       << err;
@@ -208,7 +208,7 @@ TEST_F(VideoTruthTest, RecordKeepsTheMatchAndDetectRefusesTheOverlayVideo) {
   std::string plain, out, err;
   ASSERT_EQ(Run("match --mode vision --seed 2 --duration 6 --json", &plain, &err), 0) << err;
   ASSERT_EQ(Run("match --mode vision --seed 2 --duration 6 --json --record " + P("o.avi") +
-                    " --record-range 2:4 --record-raw " + P("raw.avi"),
+                    " --record-range 2:4 --record-raw " + P("raw.avi") + " --raw-codec huffyuv",
                 &out, &err),
             0)
       << err;
@@ -232,10 +232,10 @@ TEST_F(VideoTruthTest, RecordKeepsTheMatchAndDetectRefusesTheOverlayVideo) {
                 &out, &err),
             0)
       << err;
-  EXPECT_EQ(Run("detect --video " + P("o.avi") + " --calib " + P("calib.yaml") + " --csv " +
-                    P("o.csv"),
-                &out, &err),
-            2);
+  EXPECT_EQ(
+      Run("detect --video " + P("o.avi") + " --calib " + P("calib.yaml") + " --csv " + P("o.csv"),
+          &out, &err),
+      2);
   EXPECT_NE(err.find("this is an overlay video (match --record): record with `--record-raw`"),
             std::string::npos)
       << err;
