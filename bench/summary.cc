@@ -83,6 +83,7 @@ BenchSummary Summarize(std::vector<MatchResult> records) {
     away.push_back(&r.away);
     gh.push_back(r.home.goals);
     ga.push_back(r.away.goals);
+    if (!r.warnings.empty()) ++s.warned;
   }
   s.home = Side(home, gh);
   s.away = Side(away, ga);
@@ -102,6 +103,8 @@ json ToJson(const BenchSummary& s) {
             {"draws", s.home_wdl.draws},
             {"home_losses", s.home_wdl.losses}};
   j["missing_indices"] = s.missing;
+  // Only when there are some, so the summaries of plausible runs stay byte for byte.
+  if (s.warned > 0) j["matches_with_warnings"] = s.warned;
   return j;
 }
 
@@ -124,6 +127,10 @@ std::string HumanSummary(const BenchSummary& s) {
   o << "  home W/D/L: " << s.home_wdl.wins << "/" << s.home_wdl.draws << "/" << s.home_wdl.losses
     << "\n";
   if (!s.missing.empty()) o << "  warning: " << s.missing.size() << " match indices missing\n";
+  if (s.warned > 0) {
+    o << "  warning: " << s.warned << " of " << s.matches
+      << " matches with implausible vision (found rates; their records' \"warnings\")\n";
+  }
   return o.str();
 }
 

@@ -38,6 +38,7 @@ struct BenchSummary {
   MeanCi difference;                  ///< paired home - away goals per match
   WinDrawLoss home_wdl;               ///< home's wins, draws, losses
   std::vector<std::int64_t> missing;  ///< indices of the run absent (set by the caller)
+  int warned = 0;  ///< matches with a plausibility warning (their records' "warnings")
 };
 
 /// Summary of the records (any order; duplicates of an index are an error).

@@ -308,6 +308,8 @@ json ToJson(const Record& rec, bool timing) {
     }
     j["rule_stats"] = rs;
   }
+  // Only when there is one, so the records of plausible runs stay byte for byte.
+  if (!r.warnings.empty()) j["warnings"] = r.warnings;
   if (timing) {
     j["timing"] = {{"wall_s", R(r.timing.wall_s)},
                    {"realtime_factor", R(r.timing.realtime_factor)},
@@ -319,6 +321,12 @@ json ToJson(const Record& rec, bool timing) {
 
 Record RecordFromJson(const json& j) {
   try {
+    // serve's record of an interrupted match: summing it would count a short match as one.
+    if (j.contains("partial") && j.at("partial") == true) {
+      throw std::invalid_argument("a partial record (serve interrupted at " +
+                                  j.value("played_s", json(0.0)).dump() +
+                                  " s), not a whole match: remove the line");
+    }
     Record rec;
     rec.run = j.at("run");
     MatchResult& r = rec.result;
@@ -365,6 +373,9 @@ Record RecordFromJson(const json& j) {
       r.goals.push_back(e);
     }
     r.final_hash = Integer<std::uint64_t>(j.at("final_hash"));
+    if (j.contains("warnings")) {
+      for (const auto& w : j.at("warnings")) r.warnings.push_back(w.get<std::string>());
+    }
     if (j.contains("timing")) {
       const json& t = j.at("timing");
       r.timing = {t.at("wall_s").get<double>(), t.at("realtime_factor").get<double>(),

@@ -315,6 +315,7 @@ struct MatchRunner::Impl {
   MatchResult res;
   std::vector<double> ball_err, robot_err, heading_err;
   int processed = 0, ball_found = 0, window_hits = 0, windowed = 0;
+  std::int64_t robot_slots = 0, robots_found = 0;  // active robots in processed frames, found
   double vision_ms = 0.0;
   bool want_frames = false;
   // This period, between Sense and Advance.
@@ -507,7 +508,9 @@ void MatchRunner::Impl::Sense() {
       if (det && !det->ball.fallback) ++window_hits;
     }
     for (int i = 0; i < kNumRobots; ++i) {
+      if (w.robots[i].active) ++robot_slots;
       if (!info.robots_measured[i] || !w.robots[i].active) continue;
+      ++robots_found;
       const Pose2& m = *info.robots_measured[i];
       const Pose2& p = w.robots[i].pose;
       robot_err.push_back(1e3 * std::hypot(m.x - p.x, m.y - p.y));
@@ -747,6 +750,10 @@ MatchResult MatchRunner::Finish() {
     res.vision.window_hit_rate =
         m.vision_mode ? static_cast<double>(m.window_hits) / m.processed : 0.0;
   }
+  if (m.robot_slots > 0) {
+    res.vision.robot_found_rate = static_cast<double>(m.robots_found) / m.robot_slots;
+  }
+  res.warnings = PlausibilityWarnings(res);
   res.predictor_mm = Summarize(m.pred_err);
   if (m.cfg.collect_rule_stats) {
     for (int team = 0; team < 2; ++team) {

@@ -46,7 +46,15 @@ struct VisionMetrics {
   double ball_found_rate = 0.0;  ///< frames with a ball detection / frames processed
   double window_hit_rate = 0.0;  ///< frames found in the dynamic window / frames processed
   int frames_dropped = 0;        ///< frames the camera dropped
+  /// Active robots detected / active robots in the frames processed (not in the
+  /// record, which stays byte for byte; its warnings quote it).
+  double robot_found_rate = 0.0;
 };
+
+/// Below these found rates a vision run is implausible: its errors and goals
+/// measure a camera the colour table or calibration does not cover, not play.
+inline constexpr double kMinBallFoundRate = 0.90;
+inline constexpr double kMinRobotFoundRate = 0.95;
 
 /// A goal, for logs and plots.
 struct GoalEvent {
@@ -84,7 +92,14 @@ struct MatchResult {
   /// Per team colour (yellow, blue): each fuzzy rule's activation share over the match
   /// (only when MatchConfig::collect_rule_stats; empty for a proportional team).
   std::array<std::vector<controller::RuleShare>, 2> rule_stats;
+  /// Plausibility warnings (vision mode: found rates below kMin*FoundRate), one line
+  /// each; empty for a plausible run.
+  std::vector<std::string> warnings;
   Timing timing;  ///< wall-clock figures (not deterministic)
 };
+
+/// The plausibility warnings of a result (empty in truth mode, where the rates
+/// are the injected noise's).
+std::vector<std::string> PlausibilityWarnings(const MatchResult& r);
 
 }  // namespace sb::match

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <thread>
 #include <vector>
@@ -16,6 +17,13 @@ using Clock = std::chrono::steady_clock;
 
 double MsSince(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+// "30 s", "1.5 s".
+std::string Seconds(int ms) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g s", 1e-3 * ms);
+  return b;
 }
 
 void Add(TeamCounters* to, const TeamCounters& n) {
@@ -33,8 +41,9 @@ void Add(TeamCounters* to, const TeamCounters& n) {
 class Session {
  public:
   Session(const match::MatchConfig& cfg, std::uint64_t seed, const ServeOptions& opt,
-          match::MatchObserver* observer)
+          match::MatchObserver* observer, const ServeHooks& hooks)
       : opt_(opt),
+        hooks_(hooks),
         runner_(cfg, seed, observer),
         field_(cfg.sim.field),
         max_wheel_(cfg.sim.robot.max_wheel_speed_mps),
@@ -55,19 +64,23 @@ class Session {
     }
   }
 
-  ServeResult Run(const std::function<void(double)>& progress) {
+  ServeResult Run() {
     const auto wall0 = Clock::now();
     const WorldState& w = runner_.world();
+    for (int team = 0; team < 2; ++team) {
+      if (opt_.external[team]) Notice(WaitingLine(static_cast<TeamColor>(team), opt_.endpoints));
+    }
+    ServeResult out;
     if (opt_.kickoff_stoppage) {
       BeginStoppage(Foul::kKickoff, w.first_kickoff, 0);
     } else {
       SendReferee(Foul::kGameOn, std::nullopt, 0);
     }
-    bool first = true;
+    bool first = true, silence_told = false;
     std::int64_t next_progress_ms = 1000;
     Clock::time_point step_end = wall0;
     bool stepped = false;  // a physics period ended since the last frame
-    while (!runner_.done()) {
+    while (!runner_.done() && !Stopped()) {
       // The truth is out as soon as the physics is done; the vision feed needs
       // the camera and the filters first.
       if (vision_feed_) runner_.Sense();
@@ -78,6 +91,20 @@ class Session {
       if (!vision_feed_) runner_.Sense();
       Collect(env, first);
       first = false;
+      if (Stopped()) break;  // before the period: the record ends at the last one played
+      if (silent_) {
+        out.end = ServeEnd::kNoTeam;
+        out.silent = *silent_;
+        break;
+      }
+      if (!opt_.sync && !silence_told && MsSince(wall0) >= opt_.wait_ms) {
+        silence_told = true;
+        for (int team = 0; team < 2; ++team) {
+          if (opt_.external[team] && stats_.teams[team].packets == 0) {
+            Notice(SilenceLine(static_cast<TeamColor>(team)) + "; playing on");
+          }
+        }
+      }
       for (int team = 0; team < 2; ++team) {
         if (!opt_.external[team]) continue;
         std::array<WheelCommand, kRobotsPerTeam> mine{};
@@ -107,17 +134,24 @@ class Session {
             wall0 + std::chrono::microseconds(static_cast<std::int64_t>(
                         std::llround(1e3 * static_cast<double>(clock_ms_) / opt_.speed))));
       }
-      if (progress && clock_ms_ >= next_progress_ms) {
-        progress(TickToSeconds(w.tick));
+      // Simulated time of play (still in stoppages), so one call per second of the match.
+      while (hooks_.progress && w.tick >= next_progress_ms) {
+        ServeProgress p;
+        p.time_s = TickToSeconds(w.tick);
+        p.score = w.score;
+        p.frames = stats_.frames_sent;
+        p.packets = stats_.teams[0].packets + stats_.teams[1].packets;
+        hooks_.progress(p);
         next_progress_ms += 1000;
       }
     }
+    if (Stopped() && out.end == ServeEnd::kFull) out.end = ServeEnd::kInterrupted;
     SendReferee(Foul::kHalt, std::nullopt, 0);
-    ServeResult out;
     out.match = runner_.Finish();
+    out.played_s = TickToSeconds(w.tick);
     const double wall_s = 1e-3 * MsSince(wall0);
     out.match.timing.wall_s = wall_s;
-    out.match.timing.realtime_factor = wall_s > 0 ? out.match.duration_s / wall_s : 0.0;
+    out.match.timing.realtime_factor = wall_s > 0 ? out.played_s / wall_s : 0.0;
     if (!latency_ms_.empty()) {
       stats_.send_latency_ms_p50 = Quantile(latency_ms_, 0.50);
       stats_.send_latency_ms_p99 = Quantile(latency_ms_, 0.99);
@@ -127,6 +161,18 @@ class Session {
   }
 
  private:
+  bool Stopped() const { return hooks_.stop && hooks_.stop->load(); }
+
+  void Notice(const std::string& line) const {
+    if (hooks_.notice) hooks_.notice(line);
+  }
+
+  std::string SilenceLine(TeamColor team) const {
+    const Endpoints& e = opt_.endpoints;
+    return std::string("no ") + TeamName(team) + " commands on " + e.command_addr + ":" +
+           std::to_string(e.command_port + e.port_offset) + " within " + Seconds(opt_.wait_ms);
+  }
+
   // What the teams see: the truth, or the filtered estimates of the vision.
   FeedFrame Feed() const {
     const WorldState& w = runner_.world();
@@ -270,17 +316,22 @@ class Session {
     const bool any_external = opt_.external[0] || opt_.external[1];
     if (opt_.sync && any_external) {
       const auto t0 = Clock::now();
-      const double limit_ms = first ? opt_.start_timeout_ms : opt_.sync_timeout_ms;
+      const double limit_ms = first ? opt_.wait_ms : opt_.sync_timeout_ms;
       auto last_send = t0;
-      while (!AllFresh()) {
+      while (!AllFresh() && !Stopped()) {
         const double left_ms = limit_ms - MsSince(t0);
         if (left_ms <= 0) {
           for (int team = 0; team < 2; ++team) {
             if (Waiting(team)) ++stats_.teams[team].late;
+            // Nothing at all from a team in the whole wait: nobody is there.
+            if (first && opt_.external[team] && stats_.teams[team].packets == 0 && !silent_) {
+              silent_ = static_cast<TeamColor>(team);
+            }
           }
           break;
         }
-        const double slice_ms = first ? std::min(left_ms, 50.0) : left_ms;
+        // Sliced, so a stop is seen within 50 ms.
+        const double slice_ms = std::min(left_ms, 50.0);
         if (auto d = command_rx_->Receive(
                 std::chrono::microseconds(static_cast<std::int64_t>(1e3 * slice_ms)))) {
           HandlePacket(*d);
@@ -306,6 +357,7 @@ class Session {
   static constexpr int kMaxPerPeriod = 256;
 
   ServeOptions opt_;
+  ServeHooks hooks_;
   match::MatchRunner runner_;
   FieldGeometry field_;
   double max_wheel_;
@@ -318,22 +370,31 @@ class Session {
   std::array<std::optional<Placement>, 2> placements_{};
   std::int64_t clock_ms_ = 0;
   std::int64_t stoppage_left_ms_ = 0;
+  std::optional<TeamColor> silent_;  // lockstep: a team that sent nothing within wait_ms
   ServeStats stats_;
   std::vector<double> latency_ms_;
 };
 
 }  // namespace
 
+std::string WaitingLine(TeamColor team, const Endpoints& e) {
+  const int off = e.port_offset;
+  return std::string("waiting for ") + TeamName(team) + " commands on " + e.command_addr + ":" +
+         std::to_string(e.command_port + off) + " (port offset " + std::to_string(off) +
+         "); vision on " + e.vision_addr + ":" + std::to_string(e.vision_port + off) +
+         ", referee on " + e.referee_addr + ":" + std::to_string(e.referee_port + off);
+}
+
 ServeResult Serve(const match::MatchConfig& config, std::uint64_t seed, const ServeOptions& options,
-                  match::MatchObserver* observer, const std::function<void(double)>& progress) {
+                  match::MatchObserver* observer, const ServeHooks& hooks) {
   if (!(options.speed >= 0) || !std::isfinite(options.speed)) {
     throw std::invalid_argument("speed: must be a finite number >= 0 (0 = as fast as possible)");
   }
-  if (options.sync_timeout_ms < 1 || options.start_timeout_ms < 1 || options.stoppage_ms < 0) {
+  if (options.sync_timeout_ms < 1 || options.wait_ms < 1 || options.stoppage_ms < 0) {
     throw std::invalid_argument("sync timeouts must be >= 1 ms and the stoppage >= 0 ms");
   }
-  Session s(config, seed, options, observer);
-  return s.Run(progress);
+  Session s(config, seed, options, observer, hooks);
+  return s.Run();
 }
 
 }  // namespace sb::net

@@ -5,8 +5,10 @@
 // `match`, so an external team meets exactly the bench's opponents.
 
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <functional>
+#include <string>
 
 #include "match/match.h"
 #include "match/observer.h"
@@ -25,9 +27,11 @@ struct ServeOptions {
   /// its active robots since the last frame, or until sync_timeout_ms (wall).
   bool sync = false;
   int sync_timeout_ms = 200;
-  /// Lockstep only: wall time to wait for the first answer of each external team
-  /// (frame 0 is resent meanwhile); teams not up by then play on with late frames.
-  int start_timeout_ms = 10000;
+  /// Wall time to wait for each external team's first command. Lockstep: frame 0
+  /// is resent meanwhile, and a team silent by then ends the match (ServeEnd::kNoTeam;
+  /// one that commands some of its robots plays on with late frames). Paced: a
+  /// notice, and play goes on.
+  int wait_ms = 30000;
   /// Simulated ms of each stoppage (kickoff, free ball): play is frozen, placements
   /// are taken, then GAME_ON. 0: play resumes at once.
   int stoppage_ms = 500;
@@ -49,17 +53,49 @@ struct ServeStats {
   double send_latency_ms_p99 = 0.0;
 };
 
+/// How a match of serve ended.
+enum class ServeEnd {
+  kFull,         ///< played to the end
+  kInterrupted,  ///< ServeHooks::stop was raised: the record covers played_s only
+  kNoTeam,       ///< lockstep: an external team sent nothing within wait_ms
+};
+
 /// The match record and the counters.
 struct ServeResult {
   match::MatchResult match;
   ServeStats stats;
+  ServeEnd end = ServeEnd::kFull;
+  double played_s = 0.0;  ///< simulated time played (the duration unless interrupted)
+  TeamColor silent = TeamColor::kYellow;  ///< kNoTeam: the first team that sent nothing
 };
 
-/// Plays one match. `observer` (optional) sees every frame; `progress`
-/// (optional) is called with the simulated time about once per simulated second.
+/// Where serve stands, for a progress line.
+struct ServeProgress {
+  double time_s = 0.0;       ///< simulated time played
+  Score score;               ///< goals so far
+  std::int64_t frames = 0;   ///< Environment packets sent
+  std::int64_t packets = 0;  ///< command packets received from external teams
+};
+
+/// What serve tells while it runs; every member is optional.
+struct ServeHooks {
+  /// One-line notices for stderr: the sides it waits for (once the sockets are
+  /// bound, so a team started then is heard), a team still silent after wait_ms.
+  std::function<void(const std::string&)> notice;
+  /// Once per simulated second of play.
+  std::function<void(const ServeProgress&)> progress;
+  /// Polled every period and every 50 ms of waiting: once true, the match ends
+  /// where it is (ServeEnd::kInterrupted). A signal handler's flag.
+  const std::atomic<bool>* stop = nullptr;
+};
+
+/// The notice for one external team: "waiting for yellow commands on
+/// 127.0.0.1:20011 (port offset 0); vision on 224.0.0.1:10002".
+std::string WaitingLine(TeamColor team, const Endpoints& e);
+
+/// Plays one match. `observer` (optional) sees every frame.
 /// Throws std::runtime_error when a socket cannot be opened (port in use).
 ServeResult Serve(const match::MatchConfig& config, std::uint64_t seed, const ServeOptions& options,
-                  match::MatchObserver* observer = nullptr,
-                  const std::function<void(double)>& progress = {});
+                  match::MatchObserver* observer = nullptr, const ServeHooks& hooks = {});
 
 }  // namespace sb::net

@@ -33,7 +33,7 @@ struct BenchArgs {
   std::uint64_t seed = 1;
   std::string out, shard, sweep, plot, vision_plot, config, rss_log;
   DrillKind drill = DrillKind::kShoot;
-  bool json = false, resume = false, check_invariants = false;
+  bool json = false, resume = false, check_invariants = false, strict = false;
   bench::Plant plant = bench::Plant::kDynamic;
   int trials = 50;
   double time_limit_s = 8.0;
@@ -104,6 +104,9 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
   auto* o_rss = c->add_option("--rss-log", a->rss_log,
                               "goal-rate bench: a line 'matches_ended rss_kB' as each match ends "
                               "(resident memory, for soaks)");
+  auto* o_strict = c->add_flag(
+      "--strict", a->strict,
+      "goal-rate bench: exit 3 when a match has a plausibility warning (records still written)");
   auto* o_shard = c->add_option("--shard", a->shard, "run shard i/N only (0 <= i < N)");
   c->add_option("--config", a->config, "YAML match config (scenario schema, no expect)");
   c->add_flag("--json", a->json, "print the summary as JSON");
@@ -134,6 +137,7 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
       Refuse((drill || sweep) && o_inv->count(),
              "--check-invariants applies to the goal-rate bench only");
       Refuse((drill || sweep) && o_rss->count(), "--rss-log applies to the goal-rate bench only");
+      Refuse((drill || sweep) && o_strict->count(), "--strict applies to the goal-rate bench only");
       Refuse(drill && o_matches->count(), "--matches does not apply to --drill (use --trials)");
       Refuse(!drill && (o_trials->count() || o_limit->count()),
              "--trials and --time-limit apply to --drill only");
@@ -365,11 +369,22 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
       // ones against this run), so none of the shard's is missing; the other shards'
       // are not this process's to report (merge does).
       const std::size_t played = results.size();
-      PrintSummary(SummaryOf(std::move(results), {}), a->json);
+      std::string first_warning;
+      for (const auto& r : results) {
+        if (r.warnings.empty()) continue;
+        first_warning = "match " + std::to_string(r.index) + ": " + r.warnings.front();
+        break;
+      }
+      const bench::BenchSummary summary = SummaryOf(std::move(results), {});
+      PrintSummary(summary, a->json);
       if (b.check_invariants) {
         std::fprintf(stderr, "invariants: 0 violations in %zu matches\n", played);
       }
-      return 0;
+      if (summary.warned > 0) {
+        std::fprintf(stderr, "bench: warning: %d of %d matches with implausible vision, e.g. %s\n",
+                     summary.warned, summary.matches, first_warning.c_str());
+      }
+      return a->strict && summary.warned > 0 ? 3 : 0;
     };
   });
 

@@ -25,7 +25,7 @@ namespace {
 struct MatchArgs {
   match::MatchOptions opt;  // defaults, overwritten by the options given
   std::uint64_t seed = 1;
-  bool json = false, rule_stats = false, check_invariants = false;
+  bool json = false, rule_stats = false, check_invariants = false, strict = false;
   std::string log, plot, record, record_raw, config, plot_range, record_range;
   report::RawCodec raw_codec = report::RawCodec::kHuffyuv;
 };
@@ -83,6 +83,8 @@ void AddMatchCommand(CLI::App& app, Handler* run) {
               "frame (docs/RELIABILITY.md); exit 1 on a violation");
   c->add_flag("--rule-stats", a->rule_stats,
               "report each fuzzy rule's share of the activation (JSON: rule_stats)");
+  c->add_flag("--strict", a->strict,
+              "exit 3 on a plausibility warning (vision found rates; the record is written)");
   c->callback([=] {
     *run = [=]() -> int {
       match::MatchOptions opt = a->opt;
@@ -177,13 +179,15 @@ void AddMatchCommand(CLI::App& app, Handler* run) {
           }
         }
       }
+      for (const std::string& w : r.warnings)
+        std::fprintf(stderr, "match: warning: %s\n", w.c_str());
       if (check) {
         std::fprintf(stderr, "invariants: %ld violations in %ld frames\n", check->count(),
                      check->frames());
         for (const std::string& v : check->violations()) std::fprintf(stderr, "  %s\n", v.c_str());
         if (check->count() > 0) return 1;
       }
-      return 0;
+      return a->strict && !r.warnings.empty() ? 3 : 0;
     };
   });
 }

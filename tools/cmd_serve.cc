@@ -1,7 +1,10 @@
 // `soccerbench serve` and `soccerbench client`: FIRASim / VSSReferee protocol.
 // serve plays a match (or scenarios) whose teams may be external programs;
 // client plays one of our teams inside a FIRASim-compatible server.
+#include <atomic>
 #include <cmath>
+#include <csignal>
+#include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -21,6 +24,31 @@
 
 namespace sb::tools {
 namespace {
+
+// The one global: a signal handler may touch nothing but a lock-free atomic (or a
+// volatile sig_atomic_t) of static storage. Serve polls it through ServeHooks::stop.
+std::atomic<bool> interrupted{false};
+static_assert(std::atomic<bool>::is_always_lock_free);
+
+extern "C" void OnInterrupt(int) { interrupted.store(true); }
+
+// Ctrl-C ends the match cleanly (a partial record, exit 130) while this lives.
+class InterruptScope {
+ public:
+  InterruptScope() {
+    interrupted.store(false);
+    previous_ = std::signal(SIGINT, OnInterrupt);
+  }
+  ~InterruptScope() { std::signal(SIGINT, previous_); }
+  InterruptScope(const InterruptScope&) = delete;
+  InterruptScope& operator=(const InterruptScope&) = delete;
+
+ private:
+  void (*previous_)(int);
+};
+
+// The exit code of an interrupted run (128 + SIGINT, as a shell reports it).
+constexpr int kInterruptedExit = 130;
 
 // A side of serve: one of our controllers, or external.
 struct Side {
@@ -100,8 +128,9 @@ struct ServeArgs {
   std::uint64_t seed = 1;
   double duration_s = 300.0;
   int matches = 1, period_ms = 16, latency_ms = 35, sync_timeout_ms = 200, stoppage_ms = 500;
+  double wait_s = 30.0;
   match::Mode feed = match::Mode::kTruth;
-  bool sync = false, json = false;
+  bool sync = false, json = false, strict = false;
   NetArgs net;
 };
 
@@ -121,6 +150,45 @@ nlohmann::ordered_json ExternalJson(const net::ServeResult& r, const net::ServeO
   ext["referee_commands"] = r.stats.referee_commands;
   ext["stoppages"] = r.stats.stoppages;
   return ext;
+}
+
+// "yellow external, blue fuzzy".
+std::string SidesText(const net::ServeOptions& o, const match::MatchOptions& m) {
+  auto side = [&](int team, match::ControllerKind k) {
+    return std::string(TeamName(static_cast<TeamColor>(team))) + " " +
+           (o.external[team] ? "external" : ChoiceName(k));
+  };
+  return side(0, m.yellow_controller) + ", " + side(1, m.blue_controller);
+}
+
+// The line at the end of a match: score, sides, frames, commands received.
+std::string EndLine(const net::ServeResult& r, const net::ServeOptions& o,
+                    const match::MatchOptions& m) {
+  char head[96];
+  std::snprintf(head, sizeof head, "%s at %.1f s: %d : %d (",
+                r.end == net::ServeEnd::kInterrupted ? "interrupted" : "ended", r.played_s,
+                r.match.home.goals, r.match.away.goals);
+  std::string line = std::string(head) + SidesText(o, m) + "), " +
+                     std::to_string(r.stats.frames_sent) + " frames sent";
+  for (int team = 0; team < 2; ++team) {
+    if (!o.external[team]) continue;
+    const net::TeamCounters& c = r.stats.teams[team];
+    line += ", " + std::string(TeamName(static_cast<TeamColor>(team))) + " " +
+            std::to_string(c.commands) + " commands in " + std::to_string(c.packets) +
+            " packets (" + std::to_string(c.late) + " late)";
+  }
+  return line;
+}
+
+// Lockstep with nobody there: which side, which port, what to check.
+std::string NoTeamLine(const net::ServeResult& r, const net::Endpoints& e, double wait_s) {
+  char b[512];
+  std::snprintf(b, sizeof b,
+                "serve: no %s commands on %s:%d within %g s (--wait-s): is the team's software "
+                "running, sending to that port (--port-offset %d)?",
+                TeamName(r.silent), e.command_addr.c_str(), e.command_port + e.port_offset, wait_s,
+                e.port_offset);
+  return b;
 }
 
 }  // namespace
@@ -143,6 +211,12 @@ void AddServeCommands(CLI::App& app, Handler* run) {
                 "realtime (FIRASim's pace), max, or a factor (default "
                 "realtime)");
   c->add_flag("--sync", a->sync, "lockstep: each period waits for every external robot's command");
+  c->add_option("--wait-s", a->wait_s,
+                "wall s to wait for each external team's first command; with --sync a team "
+                "silent by then ends serve with exit 1 (default 30)")
+      ->check(Within(0.1, 86400.0));
+  c->add_flag("--strict", a->strict,
+              "exit 3 on a plausibility warning (--feed vision found rates; records written)");
   c->add_option("--sync-timeout-ms", a->sync_timeout_ms,
                 "lockstep: wall ms to wait before going on with the last commands (default 200)")
       ->check(Within(1, 60000));
@@ -175,6 +249,7 @@ void AddServeCommands(CLI::App& app, Handler* run) {
       so.sync = a->sync;
       so.sync_timeout_ms = a->sync_timeout_ms;
       so.stoppage_ms = a->stoppage_ms;
+      so.wait_ms = static_cast<int>(std::lround(1e3 * a->wait_s));
       so.endpoints = a->net.Endpoints();
       if (!a->scenarios.empty()) {
         for (const auto* o : {o_matches, o_config, o_out, o_dur}) {
@@ -209,18 +284,43 @@ void AddServeCommands(CLI::App& app, Handler* run) {
                             {"stoppage_ms", so.stoppage_ms}};
         rec.result = r.match;
         rec.result.index = index;
-        rec.result.home.external = so.external[0];
-        rec.result.away.external = so.external[1];
         nlohmann::ordered_json j = io::ToJson(rec);
+        // An interrupted match: what was played, marked so it is not taken for a whole one.
+        if (r.end == net::ServeEnd::kInterrupted) {
+          j["partial"] = true;
+          j["played_s"] = r.played_s;
+        }
         j["external"] = ExternalJson(r, so);
         j["timing"]["send_latency_ms_p50"] = r.stats.send_latency_ms_p50;
         j["timing"]["send_latency_ms_p99"] = r.stats.send_latency_ms_p99;
         return j;
       };
 
+      InterruptScope on_interrupt;
+      // The sides it waits for go to stderr once the sockets are bound.
+      net::ServeHooks hooks;
+      hooks.notice = [](const std::string& l) { std::fprintf(stderr, "serve: %s\n", l.c_str()); };
+      hooks.stop = &interrupted;
+      auto mark = [&](net::ServeResult* r) {
+        r->match.home.external = so.external[0];
+        r->match.away.external = so.external[1];
+      };
+      auto warn = [](const net::ServeResult& r) {
+        for (const std::string& w : r.match.warnings) {
+          std::fprintf(stderr, "serve: warning: %s\n", w.c_str());
+        }
+      };
+      bool warned = false;
+      if (!yellow.external && !blue.external) {
+        std::fprintf(stderr, "serve: no external side; vision on %s:%d (port offset %d)\n",
+                     so.endpoints.vision_addr.c_str(),
+                     so.endpoints.vision_port + so.endpoints.port_offset, so.endpoints.port_offset);
+      }
+
       if (!a->scenarios.empty()) {
         bool all = true;
         nlohmann::ordered_json outcomes = nlohmann::ordered_json::array();
+        int code = 0;
         for (const std::string& file : a->scenarios) {
           match::Scenario s = io::LoadScenario(file);
           apply(&s.options);
@@ -228,7 +328,22 @@ void AddServeCommands(CLI::App& app, Handler* run) {
           bench::ScenarioProbe probe(s.expect, cfg.sim.field, cfg.sim.robot);
           net::ServeOptions sso = so;
           sso.kickoff_stoppage = false;  // a scenario starts in play
-          const net::ServeResult r = net::Serve(cfg, s.seed, sso, &probe);
+          net::ServeResult r = net::Serve(cfg, s.seed, sso, &probe, hooks);
+          mark(&r);
+          // A scenario cut short proves nothing either way: it is not judged.
+          if (r.end == net::ServeEnd::kNoTeam) {
+            std::fprintf(stderr, "%s\n", NoTeamLine(r, so.endpoints, a->wait_s).c_str());
+            code = 1;
+            break;
+          }
+          if (r.end == net::ServeEnd::kInterrupted) {
+            std::fprintf(stderr, "serve: interrupted in %s at %.1f s, not judged\n", file.c_str(),
+                         r.played_s);
+            code = kInterruptedExit;
+            break;
+          }
+          warn(r);
+          warned = warned || !r.match.warnings.empty();
           const bench::ScenarioOutcome o = bench::Evaluate(s, r.match, probe);
           all = all && o.passed;
           if (a->json) {
@@ -244,7 +359,9 @@ void AddServeCommands(CLI::App& app, Handler* run) {
           }
         }
         if (a->json) std::cout << outcomes.dump(2) << "\n";
-        return all ? 0 : 1;
+        if (code != 0) return code;
+        if (!all) return 1;
+        return a->strict && warned ? 3 : 0;
       }
 
       match::MatchOptions opt;
@@ -257,10 +374,29 @@ void AddServeCommands(CLI::App& app, Handler* run) {
       opt.duration_s = a->duration_s;
       apply(&opt);
       const match::MatchConfig cfg = match::BuildMatchConfig(opt);
-      bench::ProgressLine line(a->matches, "matches");
       for (int i = 0; i < a->matches; ++i) {
         const std::uint64_t s = a->matches == 1 ? seed : bench::MatchSeed(seed, i);
-        const net::ServeResult r = net::Serve(cfg, s, so);
+        // A progress line on a terminal: simulated time, score, frames, packets.
+        bench::ProgressLine line(static_cast<int>(std::ceil(opt.duration_s)), "s simulated");
+        net::ServeHooks h = hooks;
+        if (i > 0) h.notice = {};  // the sides were told at the first match
+        const std::string prefix = a->matches == 1 ? ""
+                                                   : "match " + std::to_string(i + 1) + "/" +
+                                                         std::to_string(a->matches) + "  ";
+        if (line.enabled()) {
+          h.progress = [&](const net::ServeProgress& p) {
+            line.Tick(prefix + "score " + std::to_string(p.score.yellow) + ":" +
+                      std::to_string(p.score.blue) + ", " + std::to_string(p.frames) + " frames, " +
+                      std::to_string(p.packets) + " packets");
+          };
+        }
+        net::ServeResult r = net::Serve(cfg, s, so, nullptr, h);
+        line.Finish();
+        mark(&r);
+        if (r.end == net::ServeEnd::kNoTeam) {
+          std::fprintf(stderr, "%s\n", NoTeamLine(r, so.endpoints, a->wait_s).c_str());
+          return 1;  // nothing was played: no record
+        }
         const auto j = record_json(opt, seed, a->matches, r, a->matches == 1 ? -1 : i);
         if (out) {
           *out << j.dump() << "\n";
@@ -272,10 +408,12 @@ void AddServeCommands(CLI::App& app, Handler* run) {
         } else if (!out) {
           std::cout << io::HumanSummary(r.match);
         }
-        line.Tick(std::to_string(r.match.home.goals) + ":" + std::to_string(r.match.away.goals));
+        std::fprintf(stderr, "serve: %s%s\n", prefix.c_str(), EndLine(r, so, opt).c_str());
+        warn(r);
+        warned = warned || !r.match.warnings.empty();
+        if (r.end == net::ServeEnd::kInterrupted) return kInterruptedExit;
       }
-      line.Finish();
-      return 0;
+      return a->strict && warned ? 3 : 0;
     };
   });
 

@@ -7,6 +7,15 @@ target_compile_definitions(tools_cli_test PRIVATE SB_SOCCERBENCH="$<TARGET_FILE:
                            SB_WITH_OSMESA=$<BOOL:${SB_WITH_OSMESA}>)
 add_dependencies(tools_cli_test soccerbench)
 
+# Plausibility warnings: a tilted camera warns, --strict exits 3, plausible runs stay clean.
+sb_add_test(tools_plausibility_test
+  SOURCES plausibility_test.cc
+  LIBS nlohmann_json::nlohmann_json
+  LABELS tools)
+target_compile_definitions(tools_plausibility_test PRIVATE SB_SOCCERBENCH="$<TARGET_FILE:soccerbench>"
+                           SB_WITH_OSMESA=$<BOOL:${SB_WITH_OSMESA}>)
+add_dependencies(tools_plausibility_test soccerbench)
+
 # Bad input, everywhere: each case of bad_input.py against the real binary (one
 # stderr line naming the file/line/key/option, exit 2, no file left, no hang), and
 # the table in docs/RELIABILITY.md checked against the same case list.

@@ -394,6 +394,12 @@ CASES = [
          files={"r.jsonl": "{not json\n"}),
     Case("output", "merge: record claiming 1e18 matches", "merge {d}/r.jsonl", "r.jsonl:1: run.matches 1000000000000000000 is not in 1..1000000",
          files={"r.jsonl": '{"run": {"matches": 1000000000000000000}, "index": 5}\n'}),
+    Case("output", "merge: the partial record of an interrupted serve", "merge {d}/r.jsonl",
+         "r.jsonl:1: a partial record (serve interrupted at 2.5 s), not a whole match: remove the line",
+         files={"r.jsonl": '{"partial": true, "played_s": 2.5, "run": {"matches": 1}}\n'}),
+    Case("usage", "--strict with --sweep", "bench --sweep noise=0,1 --strict --matches 1 --duration 1",
+         "--strict applies to the goal-rate bench only"),
+    Case("usage", "serve --wait-s 0", "serve --sync --wait-s 0", "'0' is not a number in [0.1, 86400]"),
 ]
 
 
