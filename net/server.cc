@@ -134,7 +134,7 @@ class Session {
             wall0 + std::chrono::microseconds(static_cast<std::int64_t>(
                         std::llround(1e3 * static_cast<double>(clock_ms_) / opt_.speed))));
       }
-      // Simulated time of play (still in stoppages), so one call per second of the match.
+      // Simulated time of play (frozen in stoppages): one call per second of the match.
       while (hooks_.progress && w.tick >= next_progress_ms) {
         ServeProgress p;
         p.time_s = TickToSeconds(w.tick);

@@ -377,7 +377,7 @@ void AddServeCommands(CLI::App& app, Handler* run) {
       for (int i = 0; i < a->matches; ++i) {
         const std::uint64_t s = a->matches == 1 ? seed : bench::MatchSeed(seed, i);
         // A progress line on a terminal: simulated time, score, frames, packets.
-        bench::ProgressLine line(static_cast<int>(std::ceil(opt.duration_s)), "s simulated");
+        bench::ProgressLine line(static_cast<int>(std::ceil(opt.duration_s)), "simulated s");
         net::ServeHooks h = hooks;
         if (i > 0) h.notice = {};  // the sides were told at the first match
         const std::string prefix = a->matches == 1 ? ""

@@ -38,5 +38,5 @@ set_tests_properties(net.serve_v_client PROPERTIES LABELS net TIMEOUT 300)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME net.serve_first_contact
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/serve_first_contact_test.py
-                 $<TARGET_FILE:soccerbench>)
+                 $<TARGET_FILE:soccerbench> ${SB_FEED})
 set_tests_properties(net.serve_first_contact PROPERTIES LABELS net TIMEOUT 120)

@@ -4,7 +4,7 @@ gives up with a clear message when lockstep has nobody to wait for, names an
 external side "external", and on Ctrl-C writes a record marked partial and exits
 130. Port offsets 341..371 (the other net tests use 101..331).
 
-usage: serve_first_contact_test.py SOCCERBENCH
+usage: serve_first_contact_test.py SOCCERBENCH [vision]
 """
 import json
 import os
@@ -15,6 +15,7 @@ import tempfile
 import time
 
 BIN = sys.argv[1]
+FEED = sys.argv[2] if len(sys.argv) > 2 else "truth"
 
 
 def fail(msg, *details):
@@ -128,11 +129,35 @@ def text_summary_names_external(tmp):
         fail("no end line with score, sides and commands", p.stderr)
 
 
+def implausible_vision_feed(tmp):
+    """--feed vision through a tilted camera: the warning, the record's "warnings", --strict 3."""
+    off = 371
+    cfg = os.path.join(tmp, "tilt.yaml")
+    with open(cfg, "w") as f:
+        f.write("camera: {tilt_deg: 10}\n")
+    p = subprocess.run([BIN, "serve", "--feed", "vision", "--config", cfg, "--speed", "max",
+                        "--duration", "15", "--port-offset", str(off), "--json", "--strict"],
+                       capture_output=True, text=True, timeout=120)
+    if p.returncode != 3:
+        fail("exit %d with --strict, expected 3" % p.returncode, p.stderr)
+    rec = json.loads(p.stdout)
+    found = rec["vision"]["ball_found_rate"]
+    if found >= 0.9:
+        fail("the tilted camera found the ball in %.3f of frames: pick another fault" % found)
+    w = rec.get("warnings", [])
+    if len(w) != 1 or ("ball found in %.1f %%" % (100 * found)) not in w[0]:
+        fail("no warning quoting the rate in the record", w)
+    if "serve: warning: " + w[0] not in p.stderr:
+        fail("no warning on stderr", p.stderr)
+
+
 def main():
     with tempfile.TemporaryDirectory() as tmp:
         lockstep_with_nobody(tmp)
         ctrl_c_mid_match(tmp)
         text_summary_names_external(tmp)
+        if FEED == "vision":
+            implausible_vision_feed(tmp)
     print("ok")
 
 
