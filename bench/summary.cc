@@ -92,6 +92,7 @@ BenchSummary Summarize(std::vector<MatchResult> records) {
     away.push_back(&r.away);
     gh.push_back(r.home.goals);
     ga.push_back(r.away.goals);
+    if (!r.warnings.empty()) ++s.warned;
   }
   s.home = Side(home, gh);
   s.away = Side(away, ga);
@@ -113,6 +114,8 @@ json ToJson(const BenchSummary& s) {
             {"partial", s.partial},
             {"missing", s.missing.size()}};
   j["missing_indices"] = s.missing;
+  // Only when there are some, so the summaries of plausible runs stay byte for byte.
+  if (s.warned > 0) j["matches_with_warnings"] = s.warned;
   return j;
 }
 
@@ -166,6 +169,10 @@ std::string HumanSummary(const BenchSummary& s) {
   if (!s.missing.empty()) {
     o << "  " << s.missing.size() << " of the run's matches are missing (first index "
       << s.missing.front() << ").\n";
+  }
+  if (s.warned > 0) {
+    o << "  Warning: " << s.warned << " of " << s.matches
+      << " matches had implausible vision (found rates; their records' \"warnings\").\n";
   }
   return o.str();
 }

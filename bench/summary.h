@@ -41,6 +41,7 @@ struct BenchSummary {
   WinDrawLoss home_wdl;                    ///< home's wins, draws, losses
   std::vector<std::int64_t> missing;       ///< indices of the run absent (set by the caller)
   bool partial = false;                    ///< merge --partial: a summary of part of the run
+  int warned = 0;  ///< matches with a plausibility warning (their records' "warnings")
 };
 
 /// Summary of the records (any order; duplicates of an index are an error).
