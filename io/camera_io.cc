@@ -1,5 +1,6 @@
 #include "io/camera_io.h"
 
+#include <sstream>
 #include <stdexcept>
 #include <vector>
 
@@ -8,8 +9,40 @@
 namespace sb::io {
 namespace {
 
-void ReadColor(StrictMap& map, const std::string& key, cv::Vec3b* bgr) {
-  if (!map.Has(key)) return;
+// The scene's own colours; every other palette key paints a colour class.
+constexpr const char* kSceneColors[] = {"field",    "line",      "wall",      "wall_top",
+                                        "surround", "robot_top", "robot_side"};
+
+// The keys the retired `model:` and `imperfections:` blocks held, now at the top level.
+constexpr const char* kModelKeys =
+    "width_px, height_px, position, tilt_deg, roll_deg, yaw_deg, fov_y_deg, k1, k2";
+constexpr const char* kImperfectionKeys =
+    "noise_sigma, vignetting, lighting_gradient, light_gain, flicker, exposure_s, drop_rate, "
+    "max_blur_samples";
+
+template <typename T>
+void GetInRange(StrictMap& m, const std::string& key, std::optional<T>* out, T lo, T hi) {
+  if (!m.Has(key)) return;
+  T v{};
+  m.Get(key, &v);
+  if (!(v >= lo && v <= hi)) {
+    std::ostringstream s;
+    s << "must be in [" << lo << ", " << hi << "]";
+    m.Fail(m.Raw(key), key, s.str());
+  }
+  *out = v;
+}
+
+// A key whose range the camera's own Validate checks (below, with the key's line).
+template <typename T>
+void GetAny(StrictMap& m, const std::string& key, std::optional<T>* out) {
+  if (!m.Has(key)) return;
+  T v{};
+  m.Get(key, &v);
+  *out = v;
+}
+
+cv::Vec3b ReadColor(StrictMap& map, const std::string& key) {
   const YAML::Node node = map.Raw(key);
   std::vector<int> rgb;
   try {
@@ -21,118 +54,122 @@ void ReadColor(StrictMap& map, const std::string& key, cv::Vec3b* bgr) {
   for (int c : rgb) {
     if (c < 0 || c > 255) map.Fail(node, key, "colour components must be in [0, 255]");
   }
-  *bgr =
-      cv::Vec3b(static_cast<uchar>(rgb[2]), static_cast<uchar>(rgb[1]), static_cast<uchar>(rgb[0]));
+  return cv::Vec3b(static_cast<uchar>(rgb[2]), static_cast<uchar>(rgb[1]),
+                   static_cast<uchar>(rgb[0]));
 }
 
-// The node of a dotted key ("model.fov_y_deg") for its line number; a null
-// node (no line) when the key was not in the file.
-YAML::Node Find(StrictMap& map, const std::string& dotted) {
-  const size_t dot = dotted.find('.');
-  if (!map.Has(dotted.substr(0, dot))) return YAML::Node();
-  YAML::Node cur = map.Raw(dotted.substr(0, dot));
-  if (dot == std::string::npos) return cur;
-  const std::string rest = dotted.substr(dot + 1);
-  const size_t dot2 = rest.find('.');
-  const std::string key = rest.substr(0, dot2);
-  if (!cur.IsMap() || !cur[key]) return cur;
-  return cur[key];
+void ReadPalette(StrictMap& map, std::vector<camera::ClassColor>* palette) {
+  StrictMap m = map.Child("palette");
+  for (const char* key : kSceneColors) m.Has(key);  // the scene's keys are asked for by name
+  for (const std::string& key : m.Keys()) {
+    if (!IsColorClassName(key)) {
+      m.Fail(m.Raw(key), key, "a colour-class name is lowercase letters, digits and _");
+    }
+    const cv::Vec3b bgr = ReadColor(m, key);
+    bool known = false;
+    for (camera::ClassColor& cc : *palette) {
+      if (cc.name == key) {
+        cc.bgr = bgr;
+        known = true;
+      }
+    }
+    if (!known) palette->push_back({key, bgr});
+  }
+  m.Finish();
+}
+
+// The old form, refused with the new one: `model: {fov_y_deg: 40}` is `fov_y_deg: 40`.
+void RefuseOldBlocks(StrictMap& map) {
+  for (const std::string& key : map.Keys()) {
+    const char* keys = key == "model"           ? kModelKeys
+                       : key == "imperfections" ? kImperfectionKeys
+                                                : "";
+    if (*keys == '\0') continue;
+    const YAML::Node node = map.Raw(key);
+    std::string example;
+    if (node.IsMap() && node.size() > 0) {
+      const auto first = node.begin();
+      std::ostringstream s;
+      s << first->first.Scalar() << ": "
+        << (first->second.IsScalar() ? first->second.Scalar() : "...");
+      example = " ('" + s.str() + "', not '" + key + ": {" + s.str() + "}')";
+    }
+    map.Fail(node, key,
+             "is no longer a block: write its keys (" + std::string(keys) +
+                 ") at the top level of the camera description" + example +
+                 "; see docs/notes/camera.md");
+  }
 }
 
 }  // namespace
 
-void ReadCameraConfig(StrictMap& map, camera::CameraConfig* config) {
-  camera::CameraConfig c = *config;
-  {
-    StrictMap m = map.Child("model");
-    m.Get("width_px", &c.model.width_px);
-    m.Get("height_px", &c.model.height_px);
-    if (m.Has("position")) {
-      const YAML::Node node = m.Raw("position");
-      std::vector<double> p;
-      try {
-        p = node.as<std::vector<double>>();
-      } catch (const YAML::Exception&) {
-        m.Fail(node, "position", "must be [x, y, z] in metres");
-      }
-      if (p.size() != 3) m.Fail(node, "position", "must be [x, y, z] in metres");
-      c.model.position = {p[0], p[1], p[2]};
+void ReadCameraOverrides(StrictMap& map, match::CameraOverrides* o) {
+  RefuseOldBlocks(map);
+  match::CameraOverrides c = *o;
+  // Pose and lens.
+  GetAny(map, "width_px", &c.width_px);
+  GetAny(map, "height_px", &c.height_px);
+  if (map.Has("position")) {
+    const YAML::Node node = map.Raw("position");
+    std::vector<double> p;
+    try {
+      p = node.as<std::vector<double>>();
+    } catch (const YAML::Exception&) {
+      map.Fail(node, "position", "must be [x, y, z] in metres");
     }
-    m.Get("tilt_deg", &c.model.tilt_deg);
-    m.Get("roll_deg", &c.model.roll_deg);
-    m.Get("yaw_deg", &c.model.yaw_deg);
-    m.Get("fov_y_deg", &c.model.fov_y_deg);
-    m.Get("k1", &c.model.k1);
-    m.Get("k2", &c.model.k2);
-    m.Finish();
+    if (p.size() != 3) map.Fail(node, "position", "must be [x, y, z] in metres");
+    c.position = Vec3{p[0], p[1], p[2]};
   }
-  {
-    StrictMap m = map.Child("imperfections");
-    camera::Imperfections& im = c.imperfections;
-    m.Get("noise_sigma", &im.noise_sigma);
-    m.Get("vignetting", &im.vignetting);
-    m.Get("lighting_gradient", &im.lighting_gradient);
-    m.Get("light_gain", &im.light_gain);
-    m.Get("flicker", &im.flicker);
-    m.Get("exposure_s", &im.exposure_s);
-    m.Get("drop_rate", &im.drop_rate);
-    m.Get("max_blur_samples", &im.max_blur_samples);
-    m.Finish();
-  }
-  {
-    StrictMap m = map.Child("palette");
-    camera::Palette& p = c.palette;
-    ReadColor(m, "field", &p.field);
-    ReadColor(m, "line", &p.line);
-    ReadColor(m, "wall", &p.wall);
-    ReadColor(m, "wall_top", &p.wall_top);
-    ReadColor(m, "surround", &p.surround);
-    ReadColor(m, "robot_top", &p.robot_top);
-    ReadColor(m, "robot_side", &p.robot_side);
-    // Every other key paints a colour class (ball, yellow, blue, red, cyan, ...).
-    for (const std::string& key : m.Keys()) {
-      if (key == "field" || key == "line" || key == "wall" || key == "wall_top" ||
-          key == "surround" || key == "robot_top" || key == "robot_side") {
-        continue;
-      }
-      if (!IsColorClassName(key)) {
-        m.Fail(m.Raw(key), key, "a colour-class name is lowercase letters, digits and _");
-      }
-      cv::Vec3b bgr;
-      ReadColor(m, key, &bgr);
-      bool known = false;
-      for (camera::ClassColor& cc : p.classes) {
-        if (cc.name == key) {
-          cc.bgr = bgr;
-          known = true;
-        }
-      }
-      if (!known) p.classes.push_back({key, bgr});
-    }
-    m.Finish();
-  }
+  GetInRange(map, "tilt_deg", &c.tilt_deg, -45.0, 45.0);
+  GetAny(map, "roll_deg", &c.roll_deg);
+  GetAny(map, "yaw_deg", &c.yaw_deg);
+  GetAny(map, "fov_y_deg", &c.fov_y_deg);
+  GetInRange(map, "k1", &c.k1, -1.0, 1.0);
+  GetAny(map, "k2", &c.k2);
+  // Imperfections.
+  GetInRange(map, "noise_sigma", &c.noise_sigma, 0.0, 255.0);
+  GetInRange(map, "vignetting", &c.vignetting, 0.0, 1.0);
+  GetAny(map, "lighting_gradient", &c.lighting_gradient);
+  GetAny(map, "light_gain", &c.light_gain);
+  GetInRange(map, "flicker", &c.flicker, 0.0, 1.0);
+  GetInRange(map, "exposure_s", &c.exposure_s, 0.0, 0.035);
+  GetInRange(map, "drop_rate", &c.drop_rate, 0.0, 0.95);
+  GetAny(map, "max_blur_samples", &c.max_blur_samples);
+  ReadPalette(map, &c.palette);
   map.Finish();
+  // The camera's own checks over the defaults (distortion against the lens, ranges),
+  // pointed at the key's line: Validate names the field ("camera config: model.k1: ...").
+  camera::CameraConfig cam;
+  match::ApplyCameraOverrides(c, &cam);
   try {
-    c.Validate();
+    cam.Validate();
   } catch (const std::invalid_argument& e) {
-    // Validate names the field ("camera config: model.fov_y_deg: ..."): point at its line.
-    const std::string what = e.what();
+    std::string what = e.what();
     const std::string prefix = "camera config: ";
-    std::string key = what;
-    if (what.rfind(prefix, 0) == 0) key = what.substr(prefix.size());
-    const size_t colon = key.find(':');
-    const std::string field = key.substr(0, colon);
-    const std::string message = colon == std::string::npos ? key : key.substr(colon + 2);
-    map.Fail(Find(map, field), field, message);
+    if (what.rfind(prefix, 0) == 0) what = what.substr(prefix.size());
+    const size_t colon = what.find(':');
+    std::string field = what.substr(0, colon);
+    const std::string message = colon == std::string::npos ? what : what.substr(colon + 2);
+    for (const char* group : {"model.", "imperfections.", "palette."}) {
+      if (field.rfind(group, 0) == 0) field = field.substr(std::string(group).size());
+    }
+    field = field.substr(0, field.find('.'));           // position.z -> position
+    if (field == "k1" && !map.Has("k1")) field = "k2";  // the distortion check names k1
+    map.Fail(map.Has(field) ? map.Raw(field) : YAML::Node(), field, message);
   }
-  *config = c;
+  *o = c;
 }
 
-camera::CameraConfig LoadCameraConfig(const std::string& path, const camera::CameraConfig& base) {
+match::CameraOverrides LoadCameraFile(const std::string& path) {
   StrictMap map(LoadYamlFile(path), path);
-  camera::CameraConfig c = base;
-  ReadCameraConfig(map, &c);
-  return c;
+  if (map.Has("camera")) {
+    map.Fail(map.Raw("camera"), "camera",
+             "a camera file holds the keys of a camera: block at its top level, without the "
+             "camera: line");
+  }
+  match::CameraOverrides o;
+  ReadCameraOverrides(map, &o);
+  return o;
 }
 
 }  // namespace sb::io

@@ -197,6 +197,28 @@ json RunJson(const match::MatchOptions& o, std::uint64_t base_seed, std::int64_t
       {"controllers",
        {{"home", SettingsJson(o.settings[0])}, {"away", SettingsJson(o.settings[1])}}},
       {"config_hash", config_hash ? json(HashHex(*config_hash)) : json(nullptr)}};
+  // The camera keys beyond the first seven only when set, so other runs' records are as before.
+  json& cam = run["camera"];
+  const auto more = [&](const char* key, const auto& v) {
+    if (v) cam[key] = *v;
+  };
+  more("width_px", c.width_px);
+  more("height_px", c.height_px);
+  if (c.position) cam["position"] = json::array({c.position->x, c.position->y, c.position->z});
+  more("roll_deg", c.roll_deg);
+  more("yaw_deg", c.yaw_deg);
+  more("fov_y_deg", c.fov_y_deg);
+  more("k2", c.k2);
+  more("lighting_gradient", c.lighting_gradient);
+  more("light_gain", c.light_gain);
+  more("max_blur_samples", c.max_blur_samples);
+  if (!c.palette.empty()) {
+    json list = json::array();  // in file order: a new class's place in the palette is part of it
+    for (const camera::ClassColor& cc : c.palette) {
+      list.push_back({{"name", cc.name}, {"rgb", {cc.bgr[2], cc.bgr[1], cc.bgr[0]}}});
+    }
+    cam["palette"] = list;
+  }
   // Sides and start placement only when not the defaults, so other runs' records are as before.
   if (!o.yellow_defends_left) run["yellow_defends_left"] = false;
   if (!IsPlainKickoff(o.initial)) run["initial"] = InitialJson(o.initial);

@@ -7,6 +7,7 @@
 
 #include "common/angle.h"
 #include "common/hash.h"
+#include "io/camera_io.h"
 #include "io/controller_io.h"
 #include "sim/sim.h"
 
@@ -534,14 +535,7 @@ void ReadMatchOptions(StrictMap& m, MatchOptions* o) {
   }
   {
     StrictMap c = m.Child("camera");
-    GetOptional(c, "noise_sigma", &o->camera.noise_sigma, 0.0, 255.0);
-    GetOptional(c, "vignetting", &o->camera.vignetting, 0.0, 1.0);
-    GetOptional(c, "flicker", &o->camera.flicker, 0.0, 1.0);
-    GetOptional(c, "exposure_s", &o->camera.exposure_s, 0.0, 0.035);
-    GetOptional(c, "drop_rate", &o->camera.drop_rate, 0.0, 0.95);
-    GetOptional(c, "tilt_deg", &o->camera.tilt_deg, -45.0, 45.0);
-    GetOptional(c, "k1", &o->camera.k1, -1.0, 1.0);
-    c.Finish();
+    ReadCameraOverrides(c, &o->camera);
   }
   {
     StrictMap n = m.Child("truth_noise");

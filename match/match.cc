@@ -126,14 +126,8 @@ MatchConfig BuildMatchConfig(const MatchOptions& o) {
   c.camera.robot = c.sim.robot;
   c.camera.ball = c.sim.ball;
   c.camera.patterns = o.patterns;
-  auto& im = c.camera.imperfections;
-  if (o.camera.noise_sigma) im.noise_sigma = *o.camera.noise_sigma;
-  if (o.camera.vignetting) im.vignetting = *o.camera.vignetting;
-  if (o.camera.flicker) im.flicker = *o.camera.flicker;
-  if (o.camera.exposure_s) im.exposure_s = *o.camera.exposure_s;
-  if (o.camera.drop_rate) im.drop_rate = *o.camera.drop_rate;
-  if (o.camera.tilt_deg) c.camera.model.tilt_deg = *o.camera.tilt_deg;
-  if (o.camera.k1) c.camera.model.k1 = *o.camera.k1;
+  ApplyCameraOverrides(o.camera, &c.camera);
+  const auto& im = c.camera.imperfections;
   c.vision.ball = c.sim.ball;
   c.vision.period_s = period_s;
   c.vision.exposure_s = std::max(c.vision.exposure_s, im.exposure_s);

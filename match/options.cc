@@ -13,6 +13,87 @@ bool Finite(const Pose2& p) {
 
 }  // namespace
 
+void CameraOverrides::MergeFrom(const CameraOverrides& over) {
+  const auto take = [](const auto& from, auto* to) {
+    if (from) *to = from;
+  };
+  take(over.noise_sigma, &noise_sigma);
+  take(over.vignetting, &vignetting);
+  take(over.flicker, &flicker);
+  take(over.exposure_s, &exposure_s);
+  take(over.drop_rate, &drop_rate);
+  take(over.tilt_deg, &tilt_deg);
+  take(over.k1, &k1);
+  take(over.width_px, &width_px);
+  take(over.height_px, &height_px);
+  take(over.position, &position);
+  take(over.roll_deg, &roll_deg);
+  take(over.yaw_deg, &yaw_deg);
+  take(over.fov_y_deg, &fov_y_deg);
+  take(over.k2, &k2);
+  take(over.lighting_gradient, &lighting_gradient);
+  take(over.light_gain, &light_gain);
+  take(over.max_blur_samples, &max_blur_samples);
+  for (const camera::ClassColor& c : over.palette) {
+    bool known = false;
+    for (camera::ClassColor& mine : palette) {
+      if (mine.name == c.name) {
+        mine.bgr = c.bgr;
+        known = true;
+      }
+    }
+    if (!known) palette.push_back(c);
+  }
+}
+
+void ApplyCameraOverrides(const CameraOverrides& o, camera::CameraConfig* c) {
+  const auto set = [](const auto& from, auto* to) {
+    if (from) *to = *from;
+  };
+  camera::Imperfections& im = c->imperfections;
+  set(o.noise_sigma, &im.noise_sigma);
+  set(o.vignetting, &im.vignetting);
+  set(o.flicker, &im.flicker);
+  set(o.exposure_s, &im.exposure_s);
+  set(o.drop_rate, &im.drop_rate);
+  set(o.lighting_gradient, &im.lighting_gradient);
+  set(o.light_gain, &im.light_gain);
+  set(o.max_blur_samples, &im.max_blur_samples);
+  camera::CameraModel& m = c->model;
+  set(o.tilt_deg, &m.tilt_deg);
+  set(o.k1, &m.k1);
+  set(o.width_px, &m.width_px);
+  set(o.height_px, &m.height_px);
+  set(o.position, &m.position);
+  set(o.roll_deg, &m.roll_deg);
+  set(o.yaw_deg, &m.yaw_deg);
+  set(o.fov_y_deg, &m.fov_y_deg);
+  set(o.k2, &m.k2);
+  camera::Palette& p = c->palette;
+  for (const camera::ClassColor& cc : o.palette) {
+    cv::Vec3b* scene = cc.name == "field"        ? &p.field
+                       : cc.name == "line"       ? &p.line
+                       : cc.name == "wall"       ? &p.wall
+                       : cc.name == "wall_top"   ? &p.wall_top
+                       : cc.name == "surround"   ? &p.surround
+                       : cc.name == "robot_top"  ? &p.robot_top
+                       : cc.name == "robot_side" ? &p.robot_side
+                                                 : nullptr;
+    if (scene != nullptr) {
+      *scene = cc.bgr;
+      continue;
+    }
+    bool known = false;
+    for (camera::ClassColor& k : p.classes) {
+      if (k.name == cc.name) {
+        k.bgr = cc.bgr;
+        known = true;
+      }
+    }
+    if (!known) p.classes.push_back(cc);
+  }
+}
+
 void Validate(const MatchOptions& o) {
   if (!(o.duration_s > 0.0) || !std::isfinite(o.duration_s) || o.duration_s > 86400.0) {
     throw std::invalid_argument("duration_s must be in (0, 86400]");

@@ -13,6 +13,7 @@
 #include "common/types.h"
 #include "common/world_state.h"
 #include "controller/motion.h"
+#include "sim/camera/config.h"
 #include "vision/calibration.h"
 #include "vision/predict/ball_filter.h"
 
@@ -28,7 +29,9 @@ using controller::ControllerKind;
 using predict::PredictorKind;
 using vision::CalibModel;
 
-/// Overrides of the camera's imperfections and pose (unset = renderer default).
+/// The camera description of a `camera:` block or a `--camera` file (io/camera_io.h):
+/// each key overrides the renderer default (unset = default). Keys as in
+/// docs/notes/camera.md.
 struct CameraOverrides {
   std::optional<double> noise_sigma;  ///< Gaussian pixel noise (renderer units)
   std::optional<double> vignetting;   ///< uneven lighting strength
@@ -37,7 +40,26 @@ struct CameraOverrides {
   std::optional<double> drop_rate;    ///< probability a frame is dropped
   std::optional<double> tilt_deg;     ///< camera pitch about world x
   std::optional<double> k1;           ///< radial distortion k1
+  // The rest of camera::CameraConfig (model, imperfections, palette); in the run
+  // object only when set, so the records of other runs are as before.
+  std::optional<int> width_px;              ///< image width
+  std::optional<int> height_px;             ///< image height
+  std::optional<Vec3> position;             ///< optical centre, metres
+  std::optional<double> roll_deg;           ///< roll about the optical axis
+  std::optional<double> yaw_deg;            ///< yaw about world z
+  std::optional<double> fov_y_deg;          ///< vertical field of view
+  std::optional<double> k2;                 ///< radial distortion k2
+  std::optional<double> lighting_gradient;  ///< left-right lighting gradient
+  std::optional<double> light_gain;         ///< overall light level
+  std::optional<int> max_blur_samples;      ///< cap on motion-blur time samples
+  std::vector<camera::ClassColor> palette;  ///< painted colours by name, in file order
+  /// Every key of `over` that is set replaces this one's (palette: by name).
+  void MergeFrom(const CameraOverrides& over);
 };
+
+/// Applies the overrides to a camera configuration (palette names other than the
+/// scene's paint a colour class, added when new).
+void ApplyCameraOverrides(const CameraOverrides& o, camera::CameraConfig* c);
 
 /// Noise added to ground truth in truth mode (per frame, independent). The
 /// defaults stand for a good vision system (~1 mm, 0.5 deg) and make matches

@@ -12,6 +12,7 @@
 #include "bench/progress.h"
 #include "bench/summary.h"
 #include "bench/sweep.h"
+#include "io/camera_io.h"
 #include "io/files.h"
 #include "io/record.h"
 #include "io/scenario_io.h"
@@ -31,7 +32,7 @@ struct BenchArgs {
   match::MatchOptions cli;  // values given on the command line
   int matches = 10, jobs = 1;
   std::uint64_t seed = 1;
-  std::string out, shard, sweep, plot, vision_plot, config, rss_log;
+  std::string out, shard, sweep, plot, vision_plot, config, rss_log, camera;
   DrillKind drill = DrillKind::kShoot;
   bool json = false, resume = false, check_invariants = false;
   bench::Plant plant = bench::Plant::kDynamic;
@@ -106,6 +107,9 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
                               "(resident memory, for soaks)");
   auto* o_shard = c->add_option("--shard", a->shard, "run shard i/N only (0 <= i < N)");
   c->add_option("--config", a->config, "YAML match config (scenario schema, no expect)");
+  c->add_option("--camera", a->camera,
+                "camera YAML, the keys of a camera: block; each key it sets wins over the "
+                "config's (docs/notes/camera.md)");
   c->add_flag("--json", a->json, "print the summary as JSON");
   auto* o_drill = AddChoiceOption(c, "--drill", &a->drill, "a drill instead of matches");
   auto* o_trials = c->add_option("--trials", a->trials, "drill trials per controller (default 50)")
@@ -160,6 +164,7 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
       if (o_dur->count()) b.match.duration_s = a->cli.duration_s;
       if (o_mode->count()) b.match.mode = a->cli.mode;
       if (o_lat->count()) b.match.latency_ms = a->cli.latency_ms;
+      if (!a->camera.empty()) b.match.camera.MergeFrom(io::LoadCameraFile(a->camera));
       b.matches = a->matches;
       b.jobs = a->jobs;
       b.seed = a->seed;
@@ -171,6 +176,7 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
       WithPatternFiles(*pat, [&] { return match::BuildMatchConfig(b.match); });
       std::vector<std::string> inputs = ControllerInputs(*ctl);
       inputs.push_back(a->config);
+      inputs.push_back(a->camera);
       for (const std::string& f : PatternInputs(*pat)) inputs.push_back(f);
       io::CheckOutputPath("--out", a->out, inputs);
       io::CheckOutputPath("--plot", a->plot, inputs, /*image=*/true);

@@ -67,7 +67,8 @@ void AddColorsCommand(CLI::App& app, Handler* run) {
                                      {"pixels", l.pixels},
                                      {"as_self", self},
                                      {"confused_with", l.confused},
-                                     {"as_confused", l.as_confused}});
+                                     {"as_confused", l.as_confused},
+                                     {"span_px", {l.span_x_px, l.span_y_px}}});
         if (!o->json) {
           std::printf("%-12s h [%3d, %3d] s [%3d, %3d] v [%3d, %3d]  %5d px  %5.1f %% as itself",
                       l.name.c_str(), l.range.h_min, l.range.h_max, l.range.s_min, l.range.s_max,
@@ -76,6 +77,10 @@ void AddColorsCommand(CLI::App& app, Handler* run) {
             std::printf(", %d as %s", l.as_confused, l.confused.c_str());
           }
           std::printf("\n");
+        }
+        for (const std::string& w : vision::SamplingWarnings(l)) {
+          std::cerr << "soccerbench colors: warning: " << w << "\n";
+          ++warnings;
         }
         if (self < o->min_self) {
           std::cerr << "soccerbench colors: warning: only " << l.as_self << " of " << l.pixels

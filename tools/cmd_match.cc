@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "bench/invariants.h"
+#include "io/camera_io.h"
 #include "io/files.h"
 #include "io/record.h"
 #include "io/scenario_io.h"
@@ -26,7 +27,7 @@ struct MatchArgs {
   match::MatchOptions opt;  // defaults, overwritten by the options given
   std::uint64_t seed = 1;
   bool json = false, rule_stats = false, check_invariants = false;
-  std::string log, plot, record, record_raw, config, plot_range, record_range;
+  std::string log, plot, record, record_raw, config, plot_range, record_range, camera;
   report::RawCodec raw_codec = report::RawCodec::kHuffyuv;
 };
 
@@ -74,6 +75,9 @@ void AddMatchCommand(CLI::App& app, Handler* run) {
                 "is row k of --log");
   AddChoiceOption(c, "--raw-codec", &a->raw_codec, "codec of --record-raw");
   c->add_option("--config", a->config, "YAML match config (scenario schema, no expect)");
+  c->add_option("--camera", a->camera,
+                "camera YAML, the keys of a camera: block; each key it sets wins over the "
+                "config's (docs/notes/camera.md)");
   auto ctl = std::make_shared<ControllerArgs>();
   AddControllerOptions(c, ctl.get());
   auto pat = std::make_shared<PatternArgs>();
@@ -102,6 +106,7 @@ void AddMatchCommand(CLI::App& app, Handler* run) {
       if (o_lat->count()) opt.latency_ms = cli->latency_ms;
       if (o_pred->count()) opt.predictor = cli->predictor;
       if (o_cal->count()) opt.calib_model = cli->calib_model;
+      if (!a->camera.empty()) opt.camera.MergeFrom(io::LoadCameraFile(a->camera));
       ApplyControllerOptions(*ctl, o_home->count() > 0, o_away->count() > 0, &opt);
       opt.patterns = ApplyPatternOptions(*pat, opt.patterns);
       match::MatchConfig cfg = WithPatternFiles(*pat, [&] { return match::BuildMatchConfig(opt); });
@@ -109,6 +114,7 @@ void AddMatchCommand(CLI::App& app, Handler* run) {
 
       std::vector<std::string> inputs = ControllerInputs(*ctl);
       inputs.push_back(a->config);
+      inputs.push_back(a->camera);
       for (const std::string& f : PatternInputs(*pat)) inputs.push_back(f);
       io::CheckOutputPath("--log", a->log, inputs);
       io::CheckOutputPath("--plot", a->plot, inputs, /*image=*/true);

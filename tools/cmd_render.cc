@@ -13,6 +13,7 @@
 #include <string>
 
 #include "common/rng.h"
+#include "io/camera_io.h"
 #include "io/files.h"
 #include "io/scenario_io.h"
 #include "io/yaml_util.h"
@@ -23,7 +24,6 @@
 
 #ifdef SB_WITH_OSMESA
 #include "codec/codec.h"
-#include "io/camera_io.h"
 #include "sim/camera/renderer.h"
 #endif
 
@@ -113,6 +113,9 @@ int RunRender(const RenderOptions& o) {
   io::CheckOutputPath("--truth", o.truth, inputs);
   io::CheckOutputPath("--points", o.points, inputs);
   io::CheckDistinctOutputs({{"--out", o.out}, {"--truth", o.truth}, {"--points", o.points}});
+  // The camera file over the scenario's camera: block, key by key (read before the run).
+  const match::CameraOverrides file_camera =
+      o.camera.empty() ? match::CameraOverrides{} : io::LoadCameraFile(o.camera);
   std::uint64_t seed = o.seed.value_or(1);
   match::MatchOptions options;
   if (!o.scenario.empty()) {
@@ -134,9 +137,14 @@ int RunRender(const RenderOptions& o) {
   }
 
   camera::CameraConfig cam = config.camera;
-  if (!o.camera.empty()) cam = io::LoadCameraConfig(o.camera, cam);
+  match::ApplyCameraOverrides(file_camera, &cam);
+  try {
+    cam.Validate();  // each alone was checked; together (e.g. k1 with another fov) may not be
+  } catch (const std::invalid_argument& e) {
+    throw io::ConfigError("--camera " + o.camera + " over the scenario's camera: " + e.what());
+  }
   if (cam.imperfections.drop_rate > 0) {
-    std::cerr << "soccerbench render: ignoring imperfections.drop_rate for a single frame\n";
+    std::cerr << "soccerbench render: ignoring the camera's drop_rate for a single frame\n";
     cam.imperfections.drop_rate = 0;
   }
 

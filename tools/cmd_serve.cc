@@ -12,6 +12,7 @@
 #include "bench/bench.h"
 #include "bench/progress.h"
 #include "bench/scenario_check.h"
+#include "io/camera_io.h"
 #include "io/files.h"
 #include "io/record.h"
 #include "io/scenario_io.h"
@@ -95,7 +96,7 @@ void AddNetOptions(CLI::App* c, NetArgs* n) {
 }
 
 struct ServeArgs {
-  std::string yellow = "external", blue = "fuzzy", speed = "realtime", out, config;
+  std::string yellow = "external", blue = "fuzzy", speed = "realtime", out, config, camera;
   std::vector<std::string> scenarios;
   std::uint64_t seed = 1;
   double duration_s = 300.0;
@@ -162,6 +163,10 @@ void AddServeCommands(CLI::App& app, Handler* run) {
   auto* o_config =
       c->add_option("--config", a->config, "YAML match config (scenario schema, no expect)")
           ->check(CLI::ExistingFile);
+  c->add_option("--camera", a->camera,
+                "camera YAML (--feed vision), the keys of a camera: block; each key it sets wins "
+                "over the config's or scenario's (docs/notes/camera.md)")
+      ->check(CLI::ExistingFile);
   c->add_flag("--json", a->json, "print one JSON object per match");
   auto* o_out = c->add_option("--out", a->out, "append one JSONL record per match (for merge)");
   AddNetOptions(c, &a->net);
@@ -187,7 +192,10 @@ void AddServeCommands(CLI::App& app, Handler* run) {
       if (a->sync && !yellow.external && !blue.external) {
         throw std::invalid_argument("--sync: no side is external, nothing to wait for");
       }
+      const match::CameraOverrides camera =
+          a->camera.empty() ? match::CameraOverrides{} : io::LoadCameraFile(a->camera);
       auto apply = [&](match::MatchOptions* o) {
+        o->camera.MergeFrom(camera);
         o->yellow_controller = yellow.kind;
         o->blue_controller = blue.kind;
         o->mode = a->feed;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 #include <stdexcept>
+#include <string>
 
 namespace sb::vision {
 namespace {
@@ -49,6 +50,21 @@ double Volume(const HsvRange& r) {
 }
 
 }  // namespace
+
+std::vector<std::string> SamplingWarnings(const LearnedClass& l) {
+  std::vector<std::string> out;
+  if (l.pixels < kMinClassSamples) {
+    out.push_back("only " + std::to_string(l.pixels) + " '" + l.name + "' samples (fewer than " +
+                  std::to_string(kMinClassSamples) + "): its spread is guessed from few pixels");
+  }
+  if (l.span_x_px < kMinSampleSpanPx || l.span_y_px < kMinSampleSpanPx) {
+    out.push_back("the '" + l.name + "' samples span " + std::to_string(l.span_x_px) + " x " +
+                  std::to_string(l.span_y_px) + " px (less than " +
+                  std::to_string(kMinSampleSpanPx) +
+                  " px across): sample more of the shape, not one spot");
+  }
+  return out;
+}
 
 ColorLearning LearnColorClasses(const cv::Mat& bgr, const std::vector<ClassSamples>& samples,
                                 const ColorClasses& base, LearnedModel model) {
@@ -122,7 +138,15 @@ ColorLearning LearnColorClasses(const cv::Mat& bgr, const std::vector<ClassSampl
       }
       out.classes.SetModel(cs.name, std::move(m));
     }
-    out.learned.push_back({cs.name, r, static_cast<int>(pixels[k].size()), 0, "", 0});
+    int x0 = bgr.cols, y0 = bgr.rows, x1 = -1, y1 = -1;
+    for (const cv::Rect& a : cs.areas) {
+      x0 = std::min(x0, a.x);
+      y0 = std::min(y0, a.y);
+      x1 = std::max(x1, a.x + a.width - 1);
+      y1 = std::max(y1, a.y + a.height - 1);
+    }
+    out.learned.push_back(
+        {cs.name, r, static_cast<int>(pixels[k].size()), 0, "", 0, x1 - x0 + 1, y1 - y0 + 1});
   }
   out.classes.Validate();
   // Separability: every sample through the table (earlier classes win overlaps).

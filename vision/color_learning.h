@@ -28,7 +28,19 @@ struct LearnedClass {
   int as_self = 0;       ///< of them, classified as this class by the learned table
   std::string confused;  ///< the class most of the others went to ("" when none)
   int as_confused = 0;   ///< how many went there
+  int span_x_px = 0;     ///< columns the sample pixels span (bounding box width)
+  int span_y_px = 0;     ///< rows the sample pixels span (bounding box height)
 };
+
+/// Fewer sample pixels than this underestimate a class's spread (the margins assume more).
+inline constexpr int kMinClassSamples = 20;
+/// Samples spanning fewer pixels than this across x or y see one spot of the colour:
+/// not its shading, vignetting or the blur at its edges.
+inline constexpr int kMinSampleSpanPx = 3;
+
+/// Why a class's samples may not show its spread ("only 9 samples (fewer than 20)", ...);
+/// empty when they are enough.
+std::vector<std::string> SamplingWarnings(const LearnedClass& l);
 
 /// Two learned classes whose boxes share colours.
 struct ClassOverlap {

@@ -58,8 +58,8 @@ bool Scenario(const std::uint8_t* d, std::size_t n) {
 bool Camera(const std::uint8_t* d, std::size_t n) {
   return Refusable([&] {
     io::StrictMap m(io::LoadYamlString(Text(d, n), "fuzz.yaml"), "fuzz.yaml");
-    camera::CameraConfig c;
-    io::ReadCameraConfig(m, &c);
+    match::CameraOverrides c;
+    io::ReadCameraOverrides(m, &c);
   });
 }
 

@@ -25,6 +25,26 @@ camera:
   drop_rate: 0.1
   tilt_deg: 5.5
   k1: -0.05
+  width_px: 800
+  height_px: 600
+  position: [0.05, -0.1, 2.1]
+  roll_deg: 1.5
+  yaw_deg: -2.5
+  fov_y_deg: 41.5
+  k2: 0.01
+  lighting_gradient: 0.1
+  light_gain: 0.9
+  max_blur_samples: 12
+  palette:
+    field: [5, 6, 7]
+    line: [250, 251, 252]
+    wall: [40, 41, 42]
+    wall_top: [190, 191, 192]
+    surround: [80, 81, 82]
+    robot_top: [10, 11, 12]
+    robot_side: [50, 51, 52]
+    ball: [250, 110, 5]
+    teal: [0, 128, 128]
 truth_noise: {pos_sigma_mm: 2.5, heading_sigma_deg: 1.5, drop_rate: 0.05}
 faults:
   drop_burst_per_s: 0.5

@@ -5,6 +5,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <string>
@@ -49,16 +50,16 @@ TEST_F(Cli, RenderWritesFrameAndTruthThatAgree) {
 }
 
 TEST_F(Cli, RenderRefusesUnknownCameraKeyNamingFileAndLine) {
-  const std::string cam = Write("cam.yaml", "model:\n  fov_y_deg: 40\n  zoom: 2\n");
+  const std::string cam = Write("cam.yaml", "fov_y_deg: 40\nzoom: 2\n");
   std::string out, err;
   EXPECT_EQ(Run("render --camera " + cam + " --out " + P("f.png"), &out, &err), 2);
-  EXPECT_NE(err.find("cam.yaml:3"), std::string::npos) << err;
+  EXPECT_NE(err.find("cam.yaml:2"), std::string::npos) << err;
   EXPECT_NE(err.find("zoom"), std::string::npos) << err;
   EXPECT_EQ(FileCount(), 1);  // only cam.yaml: no frame, no temporary
 }
 
 TEST_F(Cli, RenderRefusesBadCameraValue) {
-  const std::string cam = Write("cam.yaml", "model:\n  fov_y_deg: 400\n");
+  const std::string cam = Write("cam.yaml", "fov_y_deg: 400\n");
   std::string out, err;
   EXPECT_EQ(Run("render --camera " + cam + " --out " + P("f.png"), &out, &err), 2);
   EXPECT_NE(err.find("fov_y_deg"), std::string::npos) << err;
@@ -93,6 +94,29 @@ TEST_F(Cli, RenderStartsFromAScenarioPlacement) {
               1e-9);  // scenario angles are degrees
 }
 
+// The camera description of a --camera file and of a scenario's camera: block is one:
+// the same keys give the same frame, byte for byte (and not the default camera's).
+TEST_F(Cli, RenderTakesTheSameCameraFromAFileAndAScenarioBlock) {
+  const std::string keys = "tilt_deg: 6\nfov_y_deg: 44\nk1: -0.05\npalette: {ball: [0, 200, 0]}\n";
+  const std::string cam = Write("cam.yaml", keys);
+  const std::string sc = Write("s.yaml",
+                               "camera: {tilt_deg: 6, fov_y_deg: 44, k1: -0.05, "
+                               "palette: {ball: [0, 200, 0]}}\n");
+  std::string out, err;
+  ASSERT_EQ(Run("render --camera " + cam + " --out " + P("a.png"), &out, &err), 0) << err;
+  ASSERT_EQ(Run("render --scenario " + sc + " --out " + P("b.png"), &out, &err), 0) << err;
+  ASSERT_EQ(Run("render --out " + P("c.png"), &out, &err), 0) << err;
+  EXPECT_EQ(Slurp(P("a.png")), Slurp(P("b.png")));
+  EXPECT_NE(Slurp(P("a.png")), Slurp(P("c.png")));
+  // The old form is refused with the new one, and nothing is written.
+  const std::string old = Write("old.yaml", "model:\n  fov_y_deg: 44\n");
+  EXPECT_EQ(Run("render --camera " + old + " --out " + P("d.png"), &out, &err), 2);
+  EXPECT_NE(err.find("old.yaml:1: model: is no longer a block: write its keys"), std::string::npos)
+      << err;
+  EXPECT_NE(err.find("'fov_y_deg: 44', not 'model: {fov_y_deg: 44}'"), std::string::npos) << err;
+  EXPECT_FALSE(std::filesystem::exists(P("d.png")));
+}
+
 TEST_F(Cli, RenderRefusesAScenarioWithAnUnknownKey) {
   const std::string sc = Write("s.yaml", "duration_s: 5\nbal: {pos: [0, 0]}\n");
   std::string out, err;
@@ -103,6 +127,41 @@ TEST_F(Cli, RenderRefusesAScenarioWithAnUnknownKey) {
 }
 
 #endif
+
+// One camera description for match --camera, bench --camera and a config's camera:
+// block: the same keys give the same run.camera; --camera wins over the block key by key.
+TEST_F(Cli, MatchAndBenchTakeTheSameCameraAsAConfigBlock) {
+  const std::string cam = Write(
+      "cam.yaml", "noise_sigma: 3\ntilt_deg: 4\nfov_y_deg: 42\npalette: {teal: [0, 128, 128]}\n");
+  const std::string cfg = Write("m.yaml",
+                                "camera:\n  noise_sigma: 3\n  tilt_deg: 4\n"
+                                "  fov_y_deg: 42\n  palette: {teal: [0, 128, 128]}\n");
+  const std::string run = "--mode truth --duration 0.2 ";
+  std::string out, err;
+  ASSERT_EQ(Run("match " + run + "--json --camera " + cam, &out, &err), 0) << err;
+  const json by_file = json::parse(out).at("run").at("camera");
+  ASSERT_EQ(Run("match " + run + "--json --config " + cfg, &out, &err), 0) << err;
+  EXPECT_EQ(json::parse(out).at("run").at("camera"), by_file);
+  ASSERT_EQ(
+      Run("bench " + run + "--matches 1 --out " + P("b.jsonl") + " --camera " + cam, &out, &err), 0)
+      << err;
+  EXPECT_EQ(json::parse(Slurp(P("b.jsonl"))).at("run").at("camera"), by_file);
+  // The file's values, the unset keys null or absent.
+  EXPECT_EQ(by_file.at("noise_sigma"), 3.0);
+  EXPECT_EQ(by_file.at("tilt_deg"), 4.0);
+  EXPECT_EQ(by_file.at("fov_y_deg"), 42.0);
+  EXPECT_TRUE(by_file.at("vignetting").is_null());
+  EXPECT_FALSE(by_file.contains("k2"));
+  EXPECT_EQ(by_file.at("palette"), json::parse(R"([{"name": "teal", "rgb": [0, 128, 128]}])"));
+  // Both: the file's keys win, the block's others stay.
+  const std::string over = Write("over.yaml", "noise_sigma: 5\n");
+  ASSERT_EQ(Run("match " + run + "--json --config " + cfg + " --camera " + over, &out, &err), 0)
+      << err;
+  const json both = json::parse(out).at("run").at("camera");
+  EXPECT_EQ(both.at("noise_sigma"), 5.0);
+  EXPECT_EQ(both.at("tilt_deg"), 4.0);
+  EXPECT_EQ(both.at("fov_y_deg"), 42.0);
+}
 
 TEST_F(Cli, MatchTakesTheLastOfARepeatedOption) {
   // The bootstrap passes defaults that a user's extra arguments override.

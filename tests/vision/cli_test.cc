@@ -80,7 +80,7 @@ TEST_F(CliTest, CalibrateThenDetectASequence) {
   EXPECT_TRUE(fs::exists(P("ov/f2.png")));
 }
 
-// `colors` learns the ball from 9 pixels of a half-lit frame; `detect` then finds
+// `colors` learns the ball from 25 pixels of a half-lit frame; `detect` then finds
 // the ball with the learned file. Sampling one patch as two classes is warned about.
 TEST_F(CliTest, ColorsLearnsFromSamplesAndWarnsAboutOverlaps) {
   const Calibration truth = testing::TrueCamera(2.0, 5.0, -0.06, 0.0);
@@ -90,8 +90,8 @@ TEST_F(CliTest, ColorsLearnsFromSamplesAndWarnsAboutOverlaps) {
   img = img * 0.5;  // half the light
   ASSERT_TRUE(cv::imwrite(P("f.png"), img));
   const cv::Point2d c = truth.WorldToImage({ball.x, ball.y, BallParams{}.radius_m});
-  const int u = static_cast<int>(std::lround(c.x)) - 1, v = static_cast<int>(std::lround(c.y)) - 1;
-  std::ofstream(P("s.yaml")) << "ball: [{rect: [" << u << ", " << v << ", 3, 3]}]\n";
+  const int u = static_cast<int>(std::lround(c.x)) - 2, v = static_cast<int>(std::lround(c.y)) - 2;
+  std::ofstream(P("s.yaml")) << "ball: [{rect: [" << u << ", " << v << ", 5, 5]}]\n";
   std::string out, err;
   ASSERT_EQ(Run("colors --image " + P("f.png") + " --samples " + P("s.yaml") + " --out " +
                     P("c.yaml") + " --json",
@@ -101,9 +101,11 @@ TEST_F(CliTest, ColorsLearnsFromSamplesAndWarnsAboutOverlaps) {
   const nlohmann::json j = nlohmann::json::parse(out);
   ASSERT_EQ(j["classes"].size(), 1u);
   EXPECT_EQ(j["classes"][0]["name"], "ball");
-  EXPECT_EQ(j["classes"][0]["pixels"], 9);
+  EXPECT_EQ(j["classes"][0]["pixels"], 25);
+  EXPECT_EQ(j["classes"][0]["span_px"], nlohmann::json::array({5, 5}));
   EXPECT_DOUBLE_EQ(j["classes"][0]["as_self"].get<double>(), 1.0);
-  EXPECT_EQ(j["warnings"], 0);
+  EXPECT_EQ(j["warnings"], 0);  // well sampled: no sampling warning
+  EXPECT_EQ(err.find("warning"), std::string::npos) << err;
   const ColorClasses learned = io::LoadColorClasses(P("c.yaml"));
   EXPECT_NE(learned.Get("ball")->ranges[0], ColorClasses{}.Get("ball")->ranges[0]);
   EXPECT_EQ(learned.classes.size(), ColorClasses{}.classes.size());  // the others kept
@@ -135,17 +137,47 @@ TEST_F(CliTest, ColorsLearnsFromSamplesAndWarnsAboutOverlaps) {
   ASSERT_FALSE(d3[0]["ball"].is_null());
   EXPECT_NEAR(d3[0]["ball"]["x"].get<double>(), ball.x, 0.002);
 
-  std::ofstream(P("s2.yaml")) << "ball: [{rect: [" << u << ", " << v << ", 3, 3]}]\n"
-                              << "teal: [{rect: [" << u << ", " << v << ", 3, 3]}]\n";
+  std::ofstream(P("s2.yaml")) << "ball: [{rect: [" << u << ", " << v << ", 5, 5]}]\n"
+                              << "teal: [{rect: [" << u << ", " << v << ", 5, 5]}]\n";
   ASSERT_EQ(
       Run("colors --image " + P("f.png") + " --samples " + P("s2.yaml") + " --out " + P("c2.yaml"),
           &out, &err),
       0)
       << err;
   EXPECT_NE(err.find("classes 'ball' and 'teal' overlap"), std::string::npos) << err;
-  EXPECT_NE(err.find("only 0 of 9 'teal' samples classify as 'teal' (most others: 'ball')"),
+  EXPECT_NE(err.find("only 0 of 25 'teal' samples classify as 'teal' (most others: 'ball')"),
             std::string::npos)
       << err;
+}
+
+// Too few samples, or samples on one line or spot, are warned about (the learned box
+// would not hold the colour's spread); the file is still written.
+TEST_F(CliTest, ColorsWarnsAboutFewOrNarrowSamples) {
+  cv::Mat img(48, 64, CV_8UC3, cv::Scalar(0, 120, 250));  // orange everywhere
+  ASSERT_TRUE(cv::imwrite(P("f.png"), img));
+  std::ofstream(P("s.yaml"))
+      << "ball: [{rect: [10, 10, 3, 3]}]\n"                      // 9 px, 3 x 3
+      << "yellow: [{rect: [10, 20, 30, 1]}]\n"                   // 30 px, 30 x 1
+      << "blue: [[5, 5], [5, 30], {rect: [5, 6, 2, 20]}]\n"      // 42 px, 2 x 26
+      << "red: [[40, 40], [45, 44], {rect: [40, 30, 5, 5]}]\n";  // 27, 6 x 15
+  std::string out, err;
+  ASSERT_EQ(Run("colors --image " + P("f.png") + " --samples " + P("s.yaml") + " --out " +
+                    P("c.yaml") + " --json --min-self 0",
+                &out, &err),
+            0)
+      << err;
+  EXPECT_NE(err.find("warning: only 9 'ball' samples (fewer than 20)"), std::string::npos) << err;
+  EXPECT_EQ(err.find("'ball' samples span"), std::string::npos) << err;  // 3 x 3 is enough
+  EXPECT_NE(err.find("warning: the 'yellow' samples span 30 x 1 px (less than 3 px across)"),
+            std::string::npos)
+      << err;
+  EXPECT_EQ(err.find("only 30 'yellow'"), std::string::npos) << err;
+  EXPECT_NE(err.find("warning: the 'blue' samples span 2 x 26 px"), std::string::npos) << err;
+  EXPECT_EQ(err.find("the 'red' samples span"), std::string::npos) << err;  // well sampled
+  EXPECT_EQ(err.find("only 27 'red' samples"), std::string::npos) << err;
+  const nlohmann::json j = nlohmann::json::parse(out);
+  EXPECT_EQ(j["classes"][3]["span_px"], nlohmann::json::array({6, 15}));
+  EXPECT_TRUE(std::filesystem::exists(P("c.yaml")));
 }
 
 TEST_F(CliTest, BadInputsExitTwoNamingTheFile) {

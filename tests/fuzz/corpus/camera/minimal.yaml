@@ -1,1 +1,1 @@
-model: {fov_y_deg: 45}
+fov_y_deg: 45
