@@ -141,7 +141,7 @@ TEST(CameraIo, TheSameDescriptionThroughEveryEntryPointGivesTheSameCamera) {
   ExpectSameCamera(Built(by_scenario.options.camera), Built(by_file));
   match::MatchOptions with_file;
   with_file.camera = by_file;
-  const nlohmann::json run = RunJson(with_file, 1, 1, std::nullopt).at("camera");
+  const auto run = RunJson(with_file, 1, 1, std::nullopt).at("camera");
   EXPECT_EQ(RunJson(by_config, 1, 1, std::nullopt).at("camera"), run);
   EXPECT_EQ(RunJson(by_scenario.options, 1, 1, std::nullopt).at("camera"), run);
   // Every key is in the run identity.
@@ -153,14 +153,10 @@ TEST(CameraIo, TheSameDescriptionThroughEveryEntryPointGivesTheSameCamera) {
 
 // The first seven keys alone keep the run object of before: the extra ones are absent.
 TEST(CameraIo, TheFirstSevenKeysKeepTheRunObjectAsBefore) {
-  const nlohmann::json run = RunJson(match::MatchOptions{}, 1, 1, std::nullopt).at("camera");
-  EXPECT_EQ(run, nlohmann::json({{"noise_sigma", nullptr},
-                                 {"vignetting", nullptr},
-                                 {"flicker", nullptr},
-                                 {"exposure_s", nullptr},
-                                 {"drop_rate", nullptr},
-                                 {"tilt_deg", nullptr},
-                                 {"k1", nullptr}}));
+  // Byte for byte, in order.
+  EXPECT_EQ(RunJson(match::MatchOptions{}, 1, 1, std::nullopt).at("camera").dump(),
+            R"({"noise_sigma":null,"vignetting":null,"flicker":null,"exposure_s":null,)"
+            R"("drop_rate":null,"tilt_deg":null,"k1":null})");
 }
 
 TEST(CameraIo, OverridesMergeKeyByKey) {
@@ -179,7 +175,8 @@ TEST(CameraIo, OverridesMergeKeyByKey) {
 
 TEST(CameraIo, TheOldBlocksAreRefusedWithTheNewForm) {
   const std::string model = ErrorOf("model:\n  fov_y_deg: 40\n  k1: -0.05\n");
-  EXPECT_NE(model.find(":1: model: is no longer a block: write its keys (width_px,"),
+  // The line of the keys to move.
+  EXPECT_NE(model.find(":2: model: is no longer a block: write its keys (width_px,"),
             std::string::npos)
       << model;
   EXPECT_NE(model.find("'fov_y_deg: 40', not 'model: {fov_y_deg: 40}'"), std::string::npos)

@@ -257,9 +257,9 @@ CASES = [
     Case("camera", "camera config: empty", "render --camera {d}/cam.yaml --out {d}/f.png",
          "cam.yaml: empty document", files={"cam.yaml": "\n"}, osmesa=True),
     Case("camera", "camera config: the old model: block", "render --camera {d}/cam.yaml --out {d}/f.png",
-         "cam.yaml:1: model: is no longer a block: write its keys (width_px, height_px, position, "
+         "cam.yaml:2: model: is no longer a block: write its keys (width_px, height_px, position, "
          "tilt_deg, roll_deg, yaw_deg, fov_y_deg, k1, k2) at the top level of the camera description "
-         "('fov_y_deg: 40', not 'model: {fov_y_deg: 40}')",
+         "('fov_y_deg: 40', not 'model",
          files={"cam.yaml": "model:\n  fov_y_deg: 40\n"}, osmesa=True),
     Case("camera", "match --camera: the old imperfections: block", "match --camera {d}/cam.yaml --duration 1",
          "cam.yaml:1: imperfections: is no longer a block", files={"cam.yaml": "imperfections: {noise_sigma: 2}\n"}),

@@ -111,7 +111,7 @@ TEST_F(Cli, RenderTakesTheSameCameraFromAFileAndAScenarioBlock) {
   // The old form is refused with the new one, and nothing is written.
   const std::string old = Write("old.yaml", "model:\n  fov_y_deg: 44\n");
   EXPECT_EQ(Run("render --camera " + old + " --out " + P("d.png"), &out, &err), 2);
-  EXPECT_NE(err.find("old.yaml:1: model: is no longer a block: write its keys"), std::string::npos)
+  EXPECT_NE(err.find("old.yaml:2: model: is no longer a block: write its keys"), std::string::npos)
       << err;
   EXPECT_NE(err.find("'fov_y_deg: 44', not 'model: {fov_y_deg: 44}'"), std::string::npos) << err;
   EXPECT_FALSE(std::filesystem::exists(P("d.png")));
