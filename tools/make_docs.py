@@ -208,8 +208,8 @@ def bench_row(ctx, mode):
     h, a = s["home"], s["away"]
     return "| %s | %s | %s | **%s** | %d / %d / %d | %.1f %% / %.1f %% |" % (
         mode, per_side(h["goals_per_match"]), per_side(a["goals_per_match"]),
-        ci(s["difference"]), h["wins"], h["draws"], h["losses"], 100 * h["conversion"],
-        100 * a["conversion"])
+        ci(s["difference_home_minus_away"]), s["home_wins"], s["draws"], s["home_losses"],
+        100 * h["conversion"], 100 * a["conversion"])
 
 
 def gen_bench_goal_rate(ctx):
