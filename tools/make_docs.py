@@ -338,7 +338,7 @@ def selftest(ctx):
 
 # Options of other programs the docs show (cmake, ctest, GNU parallel, Google Benchmark, ...).
 FOREIGN = re.compile(r"^(#SBATCH|cmake|ctest|parallel|git|clang-format|run-clang-tidy|taskset|python3|"
-                     r"sbatch|ffprobe|ffmpeg|heaptrack|perf|tools/fuzz\.sh|apt-get|sudo|cpack|"
+                     r"tools/make_docs\.py|sbatch|ffprobe|ffmpeg|heaptrack|perf|tools/fuzz\.sh|apt-get|sudo|cpack|"
                      r"build/\S+/benchmarks/\S+|\S*_bench|\S*_benchmark|\S*predict_error)\b")
 OPTION = re.compile(r"(?<![\w-])--[a-z][a-z0-9_-]*")
 # Google Benchmark's own flags, shown beside benchmark programs' figures.
