@@ -18,6 +18,7 @@
 #include "io/scenario_io.h"
 #include "io/yaml_util.h"
 #include "match/match.h"
+#include "match/runner.h"
 #include "sim/sim.h"
 #include "tools/commands.h"
 #include "tools/pattern_args.h"
@@ -137,9 +138,14 @@ int RunRender(const RenderOptions& o) {
   }
   WorldState state = match::InitialWorld(config);
   if (o.time_s > 0) {
-    config.options.duration_s = o.time_s;
+    // The full-length match (its referee timing is the match's), stepped up to S.
     LastTruth last;
-    match::RunMatch(config, seed, &last);
+    match::MatchRunner runner(config, seed, &last);
+    const auto end = static_cast<std::int64_t>(std::llround(o.time_s * 1000.0));
+    while (!runner.done() && runner.world().tick < end) {
+      runner.Sense();
+      runner.Advance();
+    }
     state = last.state;
   }
 

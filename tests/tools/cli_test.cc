@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <regex>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,35 @@ TEST_F(Cli, RenderWritesFrameAndTruthThatAgree) {
   EXPECT_LT(px[0], 90);
   EXPECT_EQ(t.at("robots").size(), 6u);
   EXPECT_EQ(FileCount(), 2);  // nothing else (no temporaries)
+}
+
+// render --time S is the frame of the real match at S, after half time (150 s of a 300 s
+// match) too: the same ball as the match's log row of that capture tick.
+TEST_F(Cli, RenderTimeIsTheMatchsFrameAtThatTimeAfterHalfTimeToo) {
+  std::string out, err;
+  ASSERT_EQ(
+      Run("render --seed 3 --time 170 --out " + P("f.png") + " --truth " + P("t.json"), &out, &err),
+      0)
+      << err;
+  ASSERT_EQ(Run("match --seed 3 --mode truth --log " + P("log.csv"), &out, &err), 0) << err;
+  const json t = json::parse(Slurp(P("t.json")));
+  const double time_s = t.at("time_s");
+  EXPECT_GT(time_s, 169.9);
+  std::istringstream log(Slurp(P("log.csv")));
+  std::string line;
+  std::getline(log, line);  // header: time_s,ball_x,ball_y,...
+  bool found = false;
+  while (std::getline(log, line)) {
+    std::istringstream row(line);
+    std::string cell;
+    std::vector<double> v;
+    while (std::getline(row, cell, ',') && v.size() < 3) v.push_back(std::atof(cell.c_str()));
+    if (std::abs(v[0] - time_s) > 1e-4) continue;
+    found = true;
+    EXPECT_NEAR(v[1], t.at("ball").at("x").get<double>(), 2e-6);
+    EXPECT_NEAR(v[2], t.at("ball").at("y").get<double>(), 2e-6);
+  }
+  EXPECT_TRUE(found) << "no log row at " << time_s << " s";
 }
 
 TEST_F(Cli, RenderRefusesUnknownCameraKeyNamingFileAndLine) {
