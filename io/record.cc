@@ -473,8 +473,9 @@ std::string HumanSummary(const MatchResult& r) {
   o << "match seed " << r.seed << ", " << r.duration_s << " s, " << ChoiceName(r.mode) << " mode\n";
   auto team = [&](const char* label, const TeamResult& t) {
     o << "  " << label << " (" << TeamName(t.color) << ", "
-      << (t.external ? "external" : ChoiceName(t.controller)) << "): " << t.goals << " goals, "
-      << t.shots << " shots (" << t.shots_on_target << " on target), possession "
+      << (t.external ? "external" : ChoiceName(t.controller)) << "): " << t.goals
+      << (t.goals == 1 ? " goal, " : " goals, ") << t.shots
+      << (t.shots == 1 ? " shot (" : " shots (") << t.shots_on_target << " on target), possession "
       << 100.0 * t.possession << " %";
     if (t.time_to_first_shot_s) o << ", first shot at " << *t.time_to_first_shot_s << " s";
     o << "\n";
