@@ -44,10 +44,12 @@ endif()
 # match, the scenario table, the case count) are what this binary gives, a README edited to
 # a wrong score is caught, and every option the docs show is in its command's --help. The
 # numbers are the release build's with the camera, so only that build checks them.
-add_test(NAME docs.options
-         COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/make_docs.py options
-                 $<TARGET_FILE:soccerbench>)
-set_tests_properties(docs.options PROPERTIES LABELS "docs;tools")
+if(SB_WITH_OSMESA)  # the docs show the camera's commands and options
+  add_test(NAME docs.options
+           COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/make_docs.py options
+                   $<TARGET_FILE:soccerbench>)
+  set_tests_properties(docs.options PROPERTIES LABELS "docs;tools")
+endif()
 if(SB_WITH_OSMESA AND CMAKE_BUILD_TYPE STREQUAL "Release")
   add_test(NAME docs.check
            COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/make_docs.py check
