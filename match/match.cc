@@ -355,6 +355,10 @@ struct MatchRunner::Impl {
 };
 
 void MatchRunner::Impl::Sense() {
+  // Once per period: a second call before Advance (serve in a stoppage, where the
+  // world is frozen) would fuse the same instant again at dt = 0 and count its
+  // samples and fault draws twice. The first call's estimates and commands stand.
+  if (sensed) return;
   const WorldState& w = sim.state();
   const std::int64_t tick = w.tick;
   const double t = TickToSeconds(tick);

@@ -57,10 +57,12 @@ class MatchRunner {
   const MatchConfig& config() const;
 
   /// Measures the world (camera + vision, or noisy truth), updates the filters and
-  /// decides the built-in teams' commands for this period. Call once per period,
-  /// before Advance.
+  /// decides the built-in teams' commands for this period, before Advance. Measures
+  /// once per period: a further call before Advance does nothing (the world has not
+  /// moved), so a caller that holds play still feeds the same estimates. Advance
+  /// senses first if nobody did.
   void Sense();
-  /// The teams' estimates from the last Sense.
+  /// The teams' estimates from this period's Sense.
   const Estimates& estimates() const;
   /// Wheel commands (by robot id 0..2) for an external team, in force from this
   /// period's Sense on. Throws std::logic_error for a team that is not external.
@@ -68,7 +70,8 @@ class MatchRunner {
   /// Queues this period's commands (after the latency) and runs the physics for
   /// one period. Returns what the referee did.
   PeriodEvents Advance();
-  /// Moves the ball and/or robots (a replacement): the filters restart. Throws
+  /// Moves the ball and/or robots (a replacement): the filters restart; in a period
+  /// already sensed, the bodies are first measured in the next one. Throws
   /// std::invalid_argument (naming the body) for a pose outside the pitch or NaN.
   void Place(const WorldState& placed);
 

@@ -82,7 +82,8 @@ class Session {
     bool stepped = false;  // a physics period ended since the last frame
     while (!runner_.done() && !Stopped()) {
       // The truth is out as soon as the physics is done; the vision feed needs
-      // the camera and the filters first.
+      // the camera and the filters first. In a stoppage the world is frozen and
+      // Sense measures only at its first frame: the feed repeats those estimates.
       if (vision_feed_) runner_.Sense();
       const std::string env = EncodeEnvironment(Feed(), field_);
       Send(*vision_tx_, env);

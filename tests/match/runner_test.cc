@@ -70,6 +70,39 @@ TEST(RunnerTest, AnExternalTeamSendingTheBuiltInCommandsPlaysRunMatchsMatch) {
   EXPECT_GT(a.home.shots + a.away.shots, 0);
 }
 
+// A caller that holds play (serve in a stoppage) senses again before Advance: that
+// measures nothing more, so neither the samples nor the noise and fault draws (truth
+// drops, drop bursts) nor the match they steer change.
+TEST(RunnerTest, ASecondSenseBeforeAdvanceMeasuresNothing) {
+  MatchOptions o;
+  o.duration_s = 10.0;
+  o.mode = Mode::kTruth;
+  o.truth_noise.drop_rate = 0.2;
+  o.faults.drop_burst_per_s = 0.5;
+  o.faults.drop_burst_frames = 5;
+  const MatchConfig cfg = BuildMatchConfig(o);
+  const MatchResult a = RunMatch(cfg, 5, nullptr);
+  MatchRunner r(cfg, 5);
+  while (!r.done()) {
+    r.Sense();
+    const Estimates first = r.estimates();
+    for (int k = 0; k < 3; ++k) r.Sense();
+    ASSERT_EQ(r.estimates().tick, first.tick);
+    ASSERT_EQ(r.estimates().measured, first.measured);
+    r.Advance();
+  }
+  const MatchResult b = r.Finish();
+  EXPECT_EQ(b.frames, a.frames);
+  EXPECT_EQ(b.vision.ball_mm.n, a.vision.ball_mm.n);
+  EXPECT_EQ(b.vision.frames_dropped, a.vision.frames_dropped);
+  EXPECT_EQ(b.predictor_mm.n, a.predictor_mm.n);
+  EXPECT_EQ(b.predictor_mm.rmse, a.predictor_mm.rmse);
+  EXPECT_EQ(b.final_hash, a.final_hash);
+  // One measurement a frame: each one not dropped found the ball.
+  EXPECT_EQ(b.vision.ball_mm.n + b.vision.frames_dropped, b.frames);
+  EXPECT_GT(b.vision.frames_dropped, 0);
+}
+
 // Yellow 2 alone on its side, a blue robot far off, referee off.
 MatchConfig Apart(double s) {
   MatchOptions o;

@@ -1,7 +1,7 @@
 # The FIRASim / VSSReferee protocol: codecs, serve over loopback with a C++
 # client, a second implementation in Python, and serve against client.
 sb_add_test(net_codec_test SOURCES codec_test.cc LIBS sb::net sb_net_proto LABELS net)
-sb_add_test(net_server_test SOURCES server_test.cc LIBS sb::net LABELS net)
+sb_add_test(net_server_test SOURCES server_test.cc LIBS sb::net sb_net_proto LABELS net)
 
 # The Python client needs Debian's python3-protobuf; the protocol's Python
 # modules are generated here from our .proto files.

@@ -1,17 +1,25 @@
 // serve over real loopback sockets, with a scripted C++ client in a thread:
 // wheel commands move a robot where it is sent, replacement places bodies, a
-// scripted shot scores, and lockstep with a deterministic client is repeatable.
+// scripted shot scores, lockstep with a deterministic client is repeatable, and a
+// served match with stoppages is match's match. Each test plays on a port offset
+// it holds a lock for (port_offset.h), so two suites at once do not cross-talk.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <functional>
+#include <optional>
 #include <thread>
+#include <vector>
 
 #include "common/angle.h"
 #include "match/match.h"
 #include "net/codec.h"
+#include "net/proto/packet.pb.h"
 #include "net/server.h"
 #include "net/udp.h"
+#include "tests/net/port_offset.h"
 
 namespace sb::net {
 namespace {
@@ -116,7 +124,9 @@ ServeResult PlayWith(ScriptedClient* client, const match::MatchConfig& cfg, cons
   return r;
 }
 
-void ExpectReached(bool sync, int offset) {
+void ExpectReached(bool sync) {
+  const test::PortOffset port;
+  const int offset = port.value();
   const Vec2 target{0.30, 0.25};
   ScriptedClient client(offset, target);
   LastTruth truth;
@@ -131,21 +141,23 @@ void ExpectReached(bool sync, int offset) {
   EXPECT_GT(client.frames, 300);  // 6 s at 16 ms
 }
 
-TEST(ServeTest, WheelCommandsDriveARobotToAPoseInLockstep) { ExpectReached(true, 101); }
+TEST(ServeTest, WheelCommandsDriveARobotToAPoseInLockstep) { ExpectReached(true); }
 
-TEST(ServeTest, WheelCommandsDriveARobotToAPosePacedWithoutLockstep) { ExpectReached(false, 111); }
+TEST(ServeTest, WheelCommandsDriveARobotToAPosePacedWithoutLockstep) { ExpectReached(false); }
 
 TEST(ServeTest, WithoutCommandsTheExternalRobotStaysPut) {
   // The control for the two tests above: the robot moves only because of them.
-  ScriptedClient client(121, {-0.40, 0.0});  // "go where you are"
+  const test::PortOffset port;
+  ScriptedClient client(port.value(), {-0.40, 0.0});  // "go where you are"
   LastTruth truth;
-  PlayWith(&client, LoneRobot(2.0), Options(121, true), &truth);
+  PlayWith(&client, LoneRobot(2.0), Options(port.value(), true), &truth);
   EXPECT_NEAR(truth.world.robots[0].pose.x, -0.40, 0.005);
   EXPECT_NEAR(truth.world.robots[0].pose.y, 0.0, 0.005);
 }
 
 TEST(ServeTest, ReplacementPlacesTheBallAndARobot) {
-  ScriptedClient client(131, {-0.40, 0.0});
+  const test::PortOffset port;
+  ScriptedClient client(port.value(), {-0.40, 0.0});
   bool sent = false;
   std::optional<FeedFrame> after;
   client.on_frame = [&](const FeedFrame& f, UdpSender& tx) {
@@ -157,7 +169,7 @@ TEST(ServeTest, ReplacementPlacesTheBallAndARobot) {
       after = f;
     }
   };
-  const ServeResult r = PlayWith(&client, LoneRobot(1.0), Options(131, true), nullptr);
+  const ServeResult r = PlayWith(&client, LoneRobot(1.0), Options(port.value(), true), nullptr);
   ASSERT_TRUE(after);
   ASSERT_TRUE(after->ball);
   // Where it was put, give or take what 0.3 s of physics does to a resting body.
@@ -172,7 +184,8 @@ TEST(ServeTest, ReplacementPlacesTheBallAndARobot) {
 
 TEST(ServeTest, AScriptedShotScoresAndTheGoalCountsInTheFrames) {
   match::MatchConfig cfg = LoneRobot(3.0);
-  ScriptedClient client(141, {-0.40, 0.0});
+  const test::PortOffset port;
+  ScriptedClient client(port.value(), {-0.40, 0.0});
   bool sent = false;
   client.on_frame = [&](const FeedFrame& f, UdpSender& tx) {
     if (!sent && f.step_ms >= 160) {
@@ -182,7 +195,7 @@ TEST(ServeTest, AScriptedShotScoresAndTheGoalCountsInTheFrames) {
     }
   };
   cfg.sim.referee.enabled = true;  // goals are the referee's
-  const ServeResult r = PlayWith(&client, cfg, Options(141, true), nullptr);
+  const ServeResult r = PlayWith(&client, cfg, Options(port.value(), true), nullptr);
   EXPECT_EQ(r.match.home.goals, 1);
   EXPECT_EQ(client.last.score.yellow, 1);
   EXPECT_EQ(client.last.score.blue, 0);
@@ -190,29 +203,32 @@ TEST(ServeTest, AScriptedShotScoresAndTheGoalCountsInTheFrames) {
 
 TEST(ServeTest, LockstepWithADeterministicClientRepeats) {
   std::uint64_t hash[2];
+  const test::PortOffset port;
   for (int k = 0; k < 2; ++k) {
-    ScriptedClient client(151, {0.2, -0.3});
-    const ServeResult r = PlayWith(&client, LoneRobot(2.0), Options(151, true), nullptr);
+    ScriptedClient client(port.value(), {0.2, -0.3});
+    const ServeResult r = PlayWith(&client, LoneRobot(2.0), Options(port.value(), true), nullptr);
     hash[k] = r.match.final_hash;
   }
   EXPECT_EQ(hash[0], hash[1]);
 }
 
 TEST(ServeTest, FloodsAndGarbageAreCountedNeverFatal) {
-  ScriptedClient client(161, {0.0, 0.0});
+  const test::PortOffset port;
+  ScriptedClient client(port.value(), {0.0, 0.0});
   int sent = 0;
   client.on_frame = [&](const FeedFrame&, UdpSender& tx) {
     if (sent++ > 20) return;
     for (int i = 0; i < 50; ++i) tx.Send(std::string("\xff\xfe garbage", 10));
     tx.Send(std::string(kMaxDatagramBytes + 100, '\x08'));
   };
-  const ServeResult r = PlayWith(&client, LoneRobot(1.0), Options(161, true), nullptr);
+  const ServeResult r = PlayWith(&client, LoneRobot(1.0), Options(port.value(), true), nullptr);
   EXPECT_GT(r.stats.malformed, 100);
   EXPECT_EQ(r.stats.teams[0].late, 0);
 }
 
 TEST(ServeTest, StoppagesFreezePlayTakePlacementsAndEndInGameOn) {
-  const int off = 181;
+  const test::PortOffset port;
+  const int off = port.value();
   ServeOptions so = Options(off, true);
   so.stoppage_ms = 480;  // 30 frames of 16 ms
   so.kickoff_stoppage = true;
@@ -258,11 +274,200 @@ TEST(ServeTest, StoppagesFreezePlayTakePlacementsAndEndInGameOn) {
   EXPECT_EQ(seen[2].foul, Foul::kHalt);
 }
 
+// --- A served match with stoppages is match's match ---
+
+// The default match (fuzzy v proportional, referee on) at serve's pace: 16 ms frames.
+match::MatchConfig Default(match::Mode mode, double duration_s) {
+  match::MatchOptions o;
+  o.duration_s = duration_s;
+  o.mode = mode;
+  o.period_ms = 16;
+  return match::BuildMatchConfig(o);
+}
+
+// Yellow's commands frame by frame, as the loop issued them.
+struct CommandLog : match::MatchObserver {
+  void OnFrame(const match::FrameInfo& f) override {
+    yellow.push_back({f.commands[0], f.commands[1], f.commands[2]});
+  }
+  std::vector<std::array<WheelCommand, kRobotsPerTeam>> yellow;
+};
+
+// Frames the server played (OnFrame runs once per Advance).
+struct PlayedCount : match::MatchObserver {
+  void OnFrame(const match::FrameInfo&) override { ++played; }
+  std::atomic<int> played{0};
+};
+
+// FIRASim's rad/s that the server decodes closest to `mps`. The wire cannot carry
+// every m/s: r * 0.02 steps by about an ulp of m/s as r steps by one of its own, so a
+// few commands decode an ulp off (counted; the physics steps in float, Box2D's).
+double NearestFira(double mps) {
+  const double first = WheelToFira(mps);
+  double best = first;
+  for (const double dir : {HUGE_VAL, -HUGE_VAL}) {
+    double r = first;
+    for (int k = 0; k < 4; ++k) {
+      r = std::nextafter(r, dir);
+      if (std::fabs(WheelFromFira(r) - mps) < std::fabs(WheelFromFira(best) - mps)) best = r;
+    }
+  }
+  return best;
+}
+
+// Plays yellow in lockstep with the commands the built-in yellow team issued in a
+// match: each frame is answered with the commands of the next frame to be played.
+struct ReplayClient {
+  ReplayClient(int offset, const CommandLog& log_, const PlayedCount& count_)
+      : log(log_), count(count_) {
+    Endpoints e;
+    vision = std::make_unique<UdpReceiver>(e.vision_addr, e.vision_port + offset, e.interface_addr);
+    command =
+        std::make_unique<UdpSender>(e.command_addr, e.command_port + offset, e.interface_addr);
+  }
+  void Run() {
+    std::optional<std::uint32_t> last;
+    while (!stop) {
+      const auto d = vision->Receive(std::chrono::microseconds(20000));
+      if (!d) continue;
+      const auto f = DecodeEnvironment(d->data(), d->size());
+      if (!f || f->step_ms == last) continue;  // a resent frame 0 is answered once
+      last = f->step_ms;
+      // The server plays a frame only after this answer, and has shown OnFrame every
+      // frame played before it: a stoppage frame gets the commands of the next one.
+      const std::size_t k = std::min<std::size_t>(count.played, log.yellow.size() - 1);
+      fira_message::sim_to_ref::Packet pkt;
+      for (int id = 0; id < kRobotsPerTeam; ++id) {
+        const WheelCommand& w = log.yellow[k][id];
+        auto* c = pkt.mutable_cmd()->add_robot_commands();
+        c->set_id(static_cast<std::uint32_t>(id));
+        c->set_yellowteam(true);
+        c->set_wheel_left(NearestFira(w.left_mps));
+        c->set_wheel_right(NearestFira(w.right_mps));
+        for (const auto& [sent, want] :
+             {std::pair{c->wheel_left(), w.left_mps}, std::pair{c->wheel_right(), w.right_mps}}) {
+          const double got = WheelFromFira(sent);
+          if (got == want) continue;
+          ++inexact;
+          if (got != std::nextafter(want, got)) ++far;  // more than an ulp off
+        }
+      }
+      command->Send(pkt.SerializeAsString());
+    }
+  }
+  const CommandLog& log;
+  const PlayedCount& count;
+  std::unique_ptr<UdpReceiver> vision;
+  std::unique_ptr<UdpSender> command;
+  std::atomic<bool> stop{false};
+  std::atomic<int> inexact{0}, far{0};
+};
+
+// What a double measurement changes: the samples and the match they steer.
+void ExpectSameMatch(const match::MatchResult& served, const match::MatchResult& played) {
+  EXPECT_EQ(served.frames, played.frames);
+  EXPECT_EQ(served.vision.ball_mm.n, played.vision.ball_mm.n);
+  EXPECT_EQ(served.vision.robot_mm.n, played.vision.robot_mm.n);
+  EXPECT_EQ(served.vision.frames_dropped, played.vision.frames_dropped);
+  EXPECT_EQ(served.predictor_mm.n, played.predictor_mm.n);
+  EXPECT_EQ(served.coasting_frames, played.coasting_frames);
+  EXPECT_EQ(served.vision.ball_mm.rmse, played.vision.ball_mm.rmse);
+  EXPECT_EQ(served.vision.robot_mm.rmse, played.vision.robot_mm.rmse);
+  EXPECT_EQ(served.vision.heading_deg.rmse, played.vision.heading_deg.rmse);
+  EXPECT_EQ(served.predictor_mm.rmse, played.predictor_mm.rmse);
+  EXPECT_EQ(served.predictor_mm.max, played.predictor_mm.max);
+  EXPECT_EQ(served.home.goals, played.home.goals);
+  EXPECT_EQ(served.away.goals, played.away.goals);
+  EXPECT_EQ(served.home.shots, played.home.shots);
+  EXPECT_EQ(served.away.shots, played.away.shots);
+  EXPECT_EQ(served.home.possession, played.home.possession);
+  EXPECT_EQ(served.kickoffs, played.kickoffs);
+  EXPECT_EQ(served.free_balls, played.free_balls);
+  EXPECT_EQ(served.final_hash, played.final_hash);
+}
+
+// One measurement per played frame, whatever the stoppages: in truth mode every frame
+// not dropped yields the ball and each active robot (no occlusion here).
+void ExpectOneSamplePerFrame(const match::MatchResult& r) {
+  EXPECT_EQ(r.vision.ball_mm.n + r.vision.frames_dropped, r.frames);
+  EXPECT_LE(r.predictor_mm.n, r.frames);
+  EXPECT_LE(r.vision.robot_mm.n, r.frames * kNumRobots);
+}
+
+// Truth mode with a fifth of the frames dropped, so the drop draws are counted too.
+match::MatchConfig Noisy(double duration_s) {
+  match::MatchConfig cfg = Default(match::Mode::kTruth, duration_s);
+  cfg.options.truth_noise.drop_rate = 0.2;
+  return cfg;
+}
+
+// In a stoppage the world is frozen and serve keeps sending frames: sensing each of
+// them would fuse one instant ~30 times at dt = 0 and count its samples again.
+TEST(ServeTest, AServedMatchWithStoppagesSensesOncePerFrameAndIsMatchsMatch) {
+  const match::MatchConfig cfg = Noisy(30.0);
+  const std::uint64_t seed = 4;
+  CommandLog log;
+  const match::MatchResult played = match::RunMatch(cfg, seed, &log);
+  ExpectOneSamplePerFrame(played);
+  ASSERT_GT(played.kickoffs + played.free_balls, 0) << "no stoppage but the first: another seed";
+
+  const test::PortOffset port;
+  ServeOptions so = Options(port.value(), true);
+  so.stoppage_ms = 480;  // 30 frames
+  so.kickoff_stoppage = true;
+  PlayedCount count;
+  ReplayClient client(port.value(), log, count);
+  std::thread t([&client] { client.Run(); });
+  ServeResult r;
+  try {
+    r = Serve(cfg, seed, so, &count);
+  } catch (...) {
+    client.stop = true;
+    t.join();
+    throw;
+  }
+  client.stop = true;
+  t.join();
+  // Every command decoded to the built-in one, give or take an ulp for a few.
+  EXPECT_EQ(client.far, 0);
+  EXPECT_LT(client.inexact, played.frames / 20) << "commands an ulp off";
+  EXPECT_EQ(r.stats.teams[0].late, 0);
+  EXPECT_EQ(r.stats.stoppages, 1 + played.kickoffs + played.free_balls);
+  // Frames sent: one a period played, and 30 a stoppage.
+  EXPECT_EQ(r.stats.frames_sent, played.frames + 30 * r.stats.stoppages);
+  ExpectOneSamplePerFrame(r.match);
+  ExpectSameMatch(r.match, played);
+}
+
+// Both teams built in: serve with its stoppages plays match's match, in either feed.
+TEST(ServeTest, ServeWithoutExternalSidesPlaysMatchsMatch) {
+  std::vector<match::MatchConfig> cfgs = {Noisy(20.0)};
+#if SB_WITH_OSMESA
+  cfgs.push_back(Default(match::Mode::kVision, 5.0));  // the opening stoppage only
+#endif
+  for (const match::MatchConfig& cfg : cfgs) {
+    const bool vision = cfg.options.mode == match::Mode::kVision;
+    SCOPED_TRACE(vision ? "vision" : "truth");
+    const match::MatchResult played = match::RunMatch(cfg, 2, nullptr);
+    const test::PortOffset port;
+    ServeOptions so = Options(port.value(), false);
+    so.external = {false, false};
+    so.speed = 0.0;
+    so.stoppage_ms = 480;
+    so.kickoff_stoppage = true;
+    const ServeResult r = Serve(cfg, 2, so);
+    EXPECT_GE(r.stats.stoppages, 1);
+    if (!vision) ExpectOneSamplePerFrame(r.match);
+    ExpectSameMatch(r.match, played);
+  }
+}
+
 TEST(ServeTest, BadOptionsAreRefusedByName) {
-  ServeOptions so = Options(171, false);
+  const test::PortOffset port;
+  ServeOptions so = Options(port.value(), false);
   so.speed = -1;
   EXPECT_THROW(Serve(LoneRobot(1.0), 1, so), std::invalid_argument);
-  so = Options(171, false);
+  so = Options(port.value(), false);
   so.endpoints.vision_addr = "not-an-address";
   try {
     Serve(LoneRobot(1.0), 1, so);
