@@ -40,3 +40,12 @@ add_test(NAME net.serve_first_contact
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/serve_first_contact_test.py
                  $<TARGET_FILE:soccerbench> ${SB_FEED})
 set_tests_properties(net.serve_first_contact PROPERTIES LABELS net TIMEOUT 120)
+
+# Two suites at once: every net test against its twin, side by side (port_offset.*).
+if(SB_SYSTEM_PYTHON)
+  set(SB_CONCURRENT_PY ${SB_SYSTEM_PYTHON} ${SB_PY_OUT})
+endif()
+add_test(NAME net.concurrent
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/concurrent_test.sh $<TARGET_FILE:soccerbench>
+                 $<TARGET_FILE:net_server_test> ${SB_FEED} ${SB_CONCURRENT_PY})
+set_tests_properties(net.concurrent PROPERTIES LABELS net TIMEOUT 300)

@@ -16,10 +16,13 @@ import sys
 import tempfile
 
 sys.path.insert(0, sys.argv[2])
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import packet_pb2  # noqa: E402  (generated)
+import port_offset  # noqa: E402
 
 BIN = sys.argv[1]
-OFFSET = 201
+# An offset no other net test holds while this runs (two suites at once).
+OFFSET, _LOCK = port_offset.claim()
 IFACE = "127.0.0.1"
 VISION = ("224.0.0.1", 10002 + OFFSET)
 COMMANDS = (IFACE, 20011 + OFFSET)

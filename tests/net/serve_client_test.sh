@@ -9,6 +9,22 @@ feed="${2:-truth}"
 dir="$(mktemp -d)"
 trap 'kill $(jobs -p) 2>/dev/null || true; rm -rf "$dir"' EXIT
 
+# A port offset no other net test holds: an flock on the same files as
+# port_offset.h / port_offset.py, held on fd 9 until the script ends (the matches
+# below run one after another, so they share it). Multicast receivers share ports,
+# so only the lock proves the offset is ours.
+off=""
+for o in $(seq 2000 10 8990); do
+  { exec 9<> "/tmp/soccerbench-net-offset-$o.lock"; } 2> /dev/null || continue
+  chmod 666 "/tmp/soccerbench-net-offset-$o.lock" 2> /dev/null || true
+  if flock -n 9 && python3 -c 'import socket,sys; socket.socket(socket.AF_INET, socket.SOCK_DGRAM).bind(("127.0.0.1", int(sys.argv[1])))' $((20011 + o)) 2> /dev/null; then
+    off=$o
+    break
+  fi
+  exec 9>&-
+done
+[ -n "$off" ] || { echo "FAIL: no free port offset in 2000..8990"; exit 1; }
+
 play() {  # play OUT OFFSET [serve options...]
   local out="$1" off="$2"
   shift 2
@@ -46,8 +62,8 @@ refused "--out does not apply to --scenario" serve --scenario "$sc" --out x.json
 refused "vision address" serve --vision-addr nowhere
 refused "--defends: 'middle' is not left | right" client --defends middle
 
-play "$dir/a.json" 301 --duration 30 --seed 5
-play "$dir/b.json" 301 --duration 30 --seed 5
+play "$dir/a.json" "$off" --duration 30 --seed 5
+play "$dir/b.json" "$off" --duration 30 --seed 5
 if [ "$(strip "$dir/a.json")" != "$(strip "$dir/b.json")" ]; then
   echo "FAIL: same seed, different records"
   diff <(strip "$dir/a.json" | tr ',' '\n') <(strip "$dir/b.json" | tr ',' '\n') | head -20
@@ -69,17 +85,17 @@ print("serve v client:", rec["home"]["goals"], ":", rec["away"]["goals"], ext)
 PY
 
 # A different seed is a different match (the seed reaches the built-in side).
-play "$dir/c.json" 301 --duration 30 --seed 6
+play "$dir/c.json" "$off" --duration 30 --seed 6
 if [ "$(strip "$dir/a.json")" = "$(strip "$dir/c.json")" ]; then
   echo "FAIL: seeds 5 and 6 gave the same record"
   exit 1
 fi
 
 # Two matches in a row, appended for merge; one client plays both.
-"$bin" client --team yellow --controller fuzzy --port-offset 311 --keep-going \
+"$bin" client --team yellow --controller fuzzy --port-offset "$off" --keep-going \
   --idle-timeout-ms 2000 --json > "$dir/k.client" &
 client=$!
-"$bin" serve --yellow external --blue proportional --sync --speed max --port-offset 311 \
+"$bin" serve --yellow external --blue proportional --sync --speed max --port-offset "$off" \
   --duration 10 --matches 2 --out "$dir/runs.jsonl" > /dev/null
 wait "$client"
 [ "$(wc -l < "$dir/runs.jsonl")" -eq 2 ] || { echo "FAIL: --out holds $(wc -l < "$dir/runs.jsonl") records"; exit 1; }
@@ -88,16 +104,16 @@ python3 -c 'import json,sys; s=json.load(open(sys.argv[1])); assert s["matches"]
 python3 -c 'import json,sys; c=json.load(open(sys.argv[1])); assert c["matches"] == 2, c' "$dir/k.client"
 
 # A team's CI: our scenario library against the team's software (here: client).
-"$bin" client --team yellow --controller fuzzy --port-offset 331 > /dev/null &
+"$bin" client --team yellow --controller fuzzy --port-offset "$off" > /dev/null &
 "$bin" serve --scenario "$(dirname "$0")/../../scenarios/static_shot_right.yaml" \
-  --yellow external --blue proportional --sync --speed max --port-offset 331 > "$dir/sc.txt" \
+  --yellow external --blue proportional --sync --speed max --port-offset "$off" > "$dir/sc.txt" \
   || { echo "FAIL: scenario through serve"; cat "$dir/sc.txt"; exit 1; }
 wait
 grep -q "^PASS  static_shot_right" "$dir/sc.txt"
 
 if [ "$feed" = "vision" ]; then
   # Vision feed: the frames are our camera -> vision -> filters, not the truth.
-  play "$dir/v.json" 321 --duration 5 --seed 5 --feed vision
+  play "$dir/v.json" "$off" --duration 5 --seed 5 --feed vision
   python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); v=d["vision"]; assert d["run"]["mode"] == "vision" and v["ball_rmse_mm"] > 0 and d["external"]["yellow"]["late"] == 0, d' "$dir/v.json"
 fi
 echo ok

@@ -2,7 +2,7 @@
 """serve on first contact, without any team software: it says where it waits,
 gives up with a clear message when lockstep has nobody to wait for, names an
 external side "external", and on Ctrl-C writes a record marked partial and exits
-130. Port offsets 341..371 (the other net tests use 101..331).
+130. On a port offset no other net test holds while it runs (port_offset.py).
 
 usage: serve_first_contact_test.py SOCCERBENCH [vision]
 """
@@ -14,8 +14,13 @@ import sys
 import tempfile
 import time
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import port_offset  # noqa: E402
+
 BIN = sys.argv[1]
 FEED = sys.argv[2] if len(sys.argv) > 2 else "truth"
+# One offset for the cases, which run one after another; ours while this runs.
+OFFSET, _LOCK = port_offset.claim()
 
 
 def fail(msg, *details):
@@ -45,7 +50,7 @@ def read_until(stream, text, timeout_s):
 
 def lockstep_with_nobody(tmp):
     """--sync, no team: the waiting line at once, then exit 1 after --wait-s naming the port."""
-    off = 341
+    off = OFFSET
     out = os.path.join(tmp, "none.jsonl")
     t0 = time.monotonic()
     p = subprocess.Popen([BIN, "serve", "--yellow", "external", "--sync", "--speed", "max",
@@ -75,7 +80,7 @@ def lockstep_with_nobody(tmp):
 
 def ctrl_c_mid_match(tmp):
     """Paced, no team: Ctrl-C after ~1.5 s -> exit 130, a partial record in --json and --out."""
-    off = 351
+    off = OFFSET
     out = os.path.join(tmp, "runs.jsonl")
     p = subprocess.Popen([BIN, "serve", "--yellow", "external", "--blue", "proportional",
                           "--speed", "realtime", "--duration", "120", "--port-offset", str(off),
@@ -113,7 +118,7 @@ def ctrl_c_mid_match(tmp):
 
 def text_summary_names_external(tmp):
     """The human summary calls the external side "external", with the end line on stderr."""
-    off = 361
+    off = OFFSET
     p = subprocess.run([BIN, "serve", "--yellow", "external", "--blue", "fuzzy", "--speed", "max",
                         "--duration", "1", "--port-offset", str(off)],
                        capture_output=True, text=True, timeout=60)
@@ -131,7 +136,7 @@ def text_summary_names_external(tmp):
 
 def implausible_vision_feed(tmp):
     """--feed vision through a tilted camera: the warning, the record's "warnings", --strict 3."""
-    off = 371
+    off = OFFSET
     cfg = os.path.join(tmp, "tilt.yaml")
     with open(cfg, "w") as f:
         f.write("camera: {tilt_deg: 10}\n")

@@ -450,6 +450,12 @@ CASES = [
     Case("usage", "--strict with --sweep", "bench --sweep noise=0,1 --strict --matches 1 --duration 1",
          "--strict applies to the goal-rate bench only"),
     Case("usage", "serve --wait-s 0", "serve --sync --wait-s 0", "'0' is not a number in [0.1, 86400]"),
+    Case("output", "serve --out into a missing folder", "serve --out {d}/no/r.jsonl",
+         "--out {d}/no/r.jsonl: folder '{d}/no' does not exist"),
+    Case("output", "serve --out to a FIFO", "serve --out {d}/fifo.png",
+         "--out {d}/fifo.png: exists and is not a regular file", setup=fifo),
+    Case("output", "serve --out equal to --config", "serve --config {d}/c.yaml --out {d}/c.yaml",
+         "--out {d}/c.yaml: is also an input", files={"c.yaml": "duration_s: 2\n"}),
 ]
 
 
