@@ -5,6 +5,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -277,11 +278,20 @@ void AddServeCommands(CLI::App& app, Handler* run) {
         o->period_ms = a->period_ms;
         o->latency_ms = a->latency_ms;
       };
-      // Every output is checked before the first match starts.
+      // Every output is checked before the first match starts (as match's and bench's):
+      // its folder, a regular file, not an input. An existing file is opened at once
+      // (appended to, so it must be writable); a new one at the first record, so a
+      // run that plays nothing leaves none.
       std::unique_ptr<std::ofstream> out;
       if (!a->out.empty()) {
-        out = std::make_unique<std::ofstream>(a->out, std::ios::app);
-        if (!*out) throw std::invalid_argument("--out: cannot open '" + a->out + "' for append");
+        io::CheckOutputPath("--out", a->out, {a->config, a->camera});
+        std::error_code ec;
+        if (std::filesystem::exists(io::WriteTarget(a->out), ec)) {
+          out = std::make_unique<std::ofstream>(a->out, std::ios::app);
+          if (!*out) {
+            throw io::ConfigError("--out " + a->out + ": cannot be opened for append");
+          }
+        }
       }
       auto record_json = [&](const match::MatchOptions& o, std::uint64_t base_seed, int n,
                              const net::ServeResult& r, std::int64_t index) {
@@ -406,14 +416,18 @@ void AddServeCommands(CLI::App& app, Handler* run) {
           return 1;  // nothing was played: no record
         }
         const auto j = record_json(opt, seed, a->matches, r, a->matches == 1 ? -1 : i);
-        if (out) {
+        if (!a->out.empty()) {
+          if (!out) {
+            out = std::make_unique<std::ofstream>(a->out, std::ios::app);
+            if (!*out) throw std::runtime_error("--out: cannot open '" + a->out + "'");
+          }
           *out << j.dump() << "\n";
           out->flush();
           if (!*out) throw std::runtime_error("--out: write to '" + a->out + "' failed");
         }
         if (a->json) {
           std::cout << j.dump(2) << "\n";
-        } else if (!out) {
+        } else if (a->out.empty()) {
           std::cout << io::HumanSummary(r.match);
         }
         std::fprintf(stderr, "serve: %s%s\n", prefix.c_str(), EndLine(r, so, opt).c_str());
