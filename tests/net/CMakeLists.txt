@@ -1,7 +1,7 @@
 # The FIRASim / VSSReferee protocol: codecs, serve over loopback with a C++
 # client, a second implementation in Python, and serve against client.
 sb_add_test(net_codec_test SOURCES codec_test.cc LIBS sb::net sb_net_proto LABELS net)
-sb_add_test(net_server_test SOURCES server_test.cc LIBS sb::net LABELS net)
+sb_add_test(net_server_test SOURCES server_test.cc LIBS sb::net sb_net_proto LABELS net)
 
 # The Python client needs Debian's python3-protobuf; the protocol's Python
 # modules are generated here from our .proto files.
@@ -40,3 +40,12 @@ add_test(NAME net.serve_first_contact
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/serve_first_contact_test.py
                  $<TARGET_FILE:soccerbench> ${SB_FEED})
 set_tests_properties(net.serve_first_contact PROPERTIES LABELS net TIMEOUT 120)
+
+# Two suites at once: every net test against its twin, side by side (port_offset.*).
+if(SB_SYSTEM_PYTHON)
+  set(SB_CONCURRENT_PY ${SB_SYSTEM_PYTHON} ${SB_PY_OUT})
+endif()
+add_test(NAME net.concurrent
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/concurrent_test.sh $<TARGET_FILE:soccerbench>
+                 $<TARGET_FILE:net_server_test> ${SB_FEED} ${SB_CONCURRENT_PY})
+set_tests_properties(net.concurrent PROPERTIES LABELS net TIMEOUT 300)
