@@ -9,6 +9,7 @@
 
 #include "bench/drill.h"
 #include "bench/stats.h"
+#include "bench/summary.h"
 #include "common/hash.h"
 #include "io/files.h"
 
@@ -128,6 +129,7 @@ BenchOptions CellBench(const AblateOptions& a, std::size_t k) {
   b.shard_count = a.shard_count;
   b.config_hash = a.design.content_hash;  // another design's cell is another run
   b.check_invariants = a.check_invariants;
+  b.allow_mixed_builds = a.allow_mixed_builds;
   return b;
 }
 
@@ -143,7 +145,8 @@ std::string CellFile(const AblateOptions& a, std::size_t k) {
 }
 
 std::vector<std::vector<match::MatchResult>> RunAblation(const AblateOptions& a,
-                                                         const AblateProgress& progress) {
+                                                         const AblateProgress& progress,
+                                                         std::vector<io::json>* builds) {
   namespace fs = std::filesystem;
   const io::AblationDesign& d = a.design;
   const int per_cell =
@@ -190,6 +193,11 @@ std::vector<std::vector<match::MatchResult>> RunAblation(const AblateOptions& a,
       out.push_back(RunBench(b, tick));
     } else {
       BenchFileRun r = RunBenchToFile(b, CellFile(a, k), a.resume, tick);
+      if (builds) {
+        for (const io::json& x : r.builds) {
+          if (std::find(builds->begin(), builds->end(), x) == builds->end()) builds->push_back(x);
+        }
+      }
       done += r.reused;
       if (progress && r.reused) progress(done, total);
       out.push_back(std::move(r.results));
@@ -204,11 +212,15 @@ std::vector<std::vector<match::MatchResult>> GroupAblationRecords(
   const io::AblationDesign& d = a.design;
   std::vector<io::json> runs;
   // Shards of a cell share its run identity (it names no shard).
-  for (std::size_t k = 0; k < d.cells.size(); ++k) runs.push_back(RunIdentity(CellBench(a, k)));
+  // Their builds are the records' own, compared among them (CheckBuilds), not this one's.
+  for (std::size_t k = 0; k < d.cells.size(); ++k) {
+    runs.push_back(io::RunProper(RunIdentity(CellBench(a, k))));
+  }
   std::vector<std::vector<SourcedRecord>> by_cell(d.cells.size());
   for (const SourcedRecord& r : records) {
     std::size_t k = 0;
-    while (k < runs.size() && r.record.run != runs[k]) ++k;
+    const io::json proper = io::RunProper(r.record.run);
+    while (k < runs.size() && proper != runs[k]) ++k;
     if (k == runs.size()) {
       throw io::ConfigError(r.where + ": not a record of any cell of " + d.file +
                             " (another design, build or --matches)");
@@ -226,6 +238,7 @@ std::vector<std::vector<match::MatchResult>> GroupAblationRecords(
               [](const auto& x, const auto& y) { return x.index < y.index; });
     out.push_back(std::move(res));
   }
+  if (!a.allow_mixed_builds) CheckBuilds(records);
   return out;
 }
 
@@ -479,6 +492,7 @@ std::string HumanAblation(const ordered_json& r) {
     o << "partial: " << r["missing"].get<int>()
       << " matches of the design are missing; effects use the matches every cell has\n";
   }
+  if (r.contains("builds")) o << MixedBuildsText(r["builds"].get<std::vector<ordered_json>>());
   return o.str();
 }
 

@@ -27,6 +27,8 @@ struct AblateOptions {
   std::string out_dir;            ///< "" = no files; else DIR/cell-KK[.shard-IofN].jsonl
   bool resume = false;            ///< continue the files in out_dir
   bool check_invariants = false;  ///< check the simulator's invariants every frame
+  /// resume, and GroupAblationRecords: take records of other builds (--allow-mixed-builds)
+  bool allow_mixed_builds = false;
 };
 
 /// The bench of cell `k` (its records name the design's hash as their config_hash).
@@ -40,14 +42,17 @@ using AblateProgress = std::function<void(int, int)>;
 
 /// Plays the shard of every cell; returns each cell's results in index order. With
 /// out_dir, writes (or, with resume, continues) each cell's file and a manifest that
-/// ties the folder to the design: another design's folder is refused.
+/// ties the folder to the design: another design's folder is refused. `builds` (if given)
+/// gets the distinct builds of the cells' records when a.allow_mixed_builds kept records
+/// of other builds (bench::MixedBuilds), else stays empty.
 std::vector<std::vector<match::MatchResult>> RunAblation(const AblateOptions& a,
-                                                         const AblateProgress& progress = {});
+                                                         const AblateProgress& progress = {},
+                                                         std::vector<io::json>* builds = nullptr);
 
 /// Records of one design's cells read from files, grouped by cell (each record is
 /// matched to the cell whose run identity it carries); throws io::ConfigError for a
-/// record of no cell of the design or repeated indices. `missing` gets each cell's
-/// absent indices.
+/// record of no cell of the design, repeated indices, or (unless a.allow_mixed_builds)
+/// records of more than one build (CheckBuilds). `missing` gets each cell's absent indices.
 std::vector<std::vector<match::MatchResult>> GroupAblationRecords(
     const AblateOptions& a, const std::vector<SourcedRecord>& records,
     std::vector<std::vector<std::int64_t>>* missing);

@@ -109,11 +109,11 @@ std::vector<match::MatchResult> RunBench(const BenchOptions& b, const RecordSink
 std::vector<std::int64_t> CheckRecords(const std::vector<SourcedRecord>& records,
                                        const io::json* expected) {
   if (records.empty() && !expected) throw io::ConfigError("no match records");
-  const io::json& run = expected ? *expected : records.front().record.run;
+  const io::json run = io::RunProper(expected ? *expected : records.front().record.run);
   const std::string run_where = expected ? "this run" : records.front().where;
   std::map<std::int64_t, std::string> seen;
   for (const SourcedRecord& s : records) {
-    if (const auto d = io::FirstDifference(run, s.record.run, "run")) {
+    if (const auto d = io::FirstDifference(run, io::RunProper(s.record.run), "run")) {
       throw io::ConfigError(s.where + ": record of a different run than " + run_where + " (" + *d +
                             ")");
     }
@@ -138,6 +138,43 @@ std::vector<std::int64_t> CheckRecords(const std::vector<SourcedRecord>& records
   return missing;
 }
 
+void CheckBuilds(const std::vector<SourcedRecord>& records, const io::json* expected,
+                 const std::string& expected_where) {
+  const io::json* build = expected;
+  std::string where = expected_where;
+  for (const SourcedRecord& s : records) {
+    if (!s.record.run.contains("build") || s.record.run.at("build").is_null()) {
+      throw io::ConfigError(s.where +
+                            ": record of an unknown build (no run.build: written before records "
+                            "named their build); --allow-mixed-builds accepts it");
+    }
+    const io::json& mine = s.record.run.at("build");
+    if (!build) {
+      build = &mine;
+      where = s.where;
+    } else if (const auto d = io::FirstDifference(*build, mine, "run.build")) {
+      throw io::ConfigError(s.where + ": record of a different build than " + where + " (" + *d +
+                            "); --allow-mixed-builds accepts it");
+    }
+  }
+}
+
+std::vector<io::json> MixedBuilds(const std::vector<SourcedRecord>& records,
+                                  const io::json* expected) {
+  std::vector<io::json> builds;
+  bool unknown = false;
+  const auto add = [&](const io::json& b) {
+    if (b.is_null()) unknown = true;
+    if (std::find(builds.begin(), builds.end(), b) == builds.end()) builds.push_back(b);
+  };
+  if (expected) add(*expected);
+  for (const SourcedRecord& s : records) {
+    add(s.record.run.contains("build") ? s.record.run.at("build") : io::json(nullptr));
+  }
+  if (builds.size() < 2 && !unknown) builds.clear();
+  return builds;
+}
+
 void AddSourcedRecords(const io::JsonlFile& f, const std::string& path,
                        std::vector<SourcedRecord>* out) {
   for (std::size_t k = 0; k < f.records.size(); ++k) {
@@ -154,6 +191,7 @@ BenchFileRun RunBenchToFile(const BenchOptions& b, const std::string& path, bool
   const bool exists = fs::exists(path, ec);
   std::vector<SourcedRecord> old;
   std::uint64_t keep_bytes = 0;
+  BenchFileRun res;
   if (exists && !resume && fs::is_regular_file(path, ec) && fs::file_size(path, ec) > 0) {
     throw io::ConfigError(path + ": exists; --resume continues it, or remove it first");
   }
@@ -161,6 +199,11 @@ BenchFileRun RunBenchToFile(const BenchOptions& b, const std::string& path, bool
     const io::JsonlFile f = io::ReadJsonl(path, /*allow_partial_tail=*/true);
     AddSourcedRecords(f, path, &old);
     CheckRecords(old, &run);
+    if (b.allow_mixed_builds) {
+      res.builds = MixedBuilds(old, &run.at("build"));
+    } else {
+      CheckBuilds(old, &run.at("build"), "this build");
+    }
     const std::set<std::int64_t> mine(shard.begin(), shard.end());
     for (const SourcedRecord& s : old) {
       if (!mine.count(s.record.result.index)) {
@@ -180,7 +223,6 @@ BenchFileRun RunBenchToFile(const BenchOptions& b, const std::string& path, bool
   }
   std::FILE* out = std::fopen(path.c_str(), "ab");
   if (!out) throw io::ConfigError(path + ": cannot open for writing");
-  BenchFileRun res;
   res.reused = static_cast<int>(old.size());
   try {
     res.results = RunBench(b, todo, [&](const io::Record& r) {

@@ -30,6 +30,9 @@ struct BenchOptions {
   /// Check the invariants of bench/invariants.h every frame; a violation throws
   /// std::runtime_error naming the match (results are unaffected either way).
   bool check_invariants = false;
+  /// RunBenchToFile with resume: keep records of other builds (listed in
+  /// BenchFileRun::builds) instead of refusing them (--allow-mixed-builds).
+  bool allow_mixed_builds = false;
 };
 
 /// The seed of match `index` of a benchmark with base seed `seed`.
@@ -78,8 +81,22 @@ void AddSourcedRecords(const io::JsonlFile& f, const std::string& path,
 /// Checks that records belong together: each has the run of `expected` (or of the
 /// first record), and no index repeats. Throws io::ConfigError naming both places and
 /// the first difference. Returns the indices of 0 .. run.matches - 1 that are absent.
+/// Runs are compared without their "build" and "cpu" (io::RunProper): see CheckBuilds.
 std::vector<std::int64_t> CheckRecords(const std::vector<SourcedRecord>& records,
                                        const io::json* expected = nullptr);
+
+/// Checks that records are of one build: each has a run "build" (records written before
+/// records named their build have none: an unknown build) equal to `expected` (or to the
+/// first record's), which `expected_where` names. Throws io::ConfigError naming the
+/// record, the reference and the first difference. The CPUs are not compared.
+void CheckBuilds(const std::vector<SourcedRecord>& records, const io::json* expected = nullptr,
+                 const std::string& expected_where = "");
+
+/// The distinct builds of `expected` (if given) and the records, in order of first
+/// appearance (null for an unknown build), when they are not all one known build;
+/// empty when they are.
+std::vector<io::json> MixedBuilds(const std::vector<SourcedRecord>& records,
+                                  const io::json* expected = nullptr);
 
 /// What RunBenchToFile did.
 struct BenchFileRun {
@@ -88,13 +105,16 @@ struct BenchFileRun {
   std::vector<match::MatchResult> results;
   int reused = 0;  ///< records that were already in the file (--resume)
   int played = 0;  ///< matches played now
+  /// The distinct builds of the file's records, when allow_mixed_builds kept records
+  /// of other builds (MixedBuilds); empty when all are this build's.
+  std::vector<io::json> builds;
 };
 
 /// Runs the shard, appending each record to `path` (flushed) as its match ends, so an
 /// interrupted run loses at most the matches in flight. Without `resume` the file must
 /// not exist (or be empty). With it, the file's records must belong to this run and
-/// shard; a partial last line (a killed writer) is cut off, and only the missing
-/// indices are played. Throws io::ConfigError naming the file.
+/// shard, and to this build unless b.allow_mixed_builds; a partial last line (a killed writer) is
+/// cut off, and only the missing indices are played. Throws io::ConfigError naming the file.
 BenchFileRun RunBenchToFile(const BenchOptions& b, const std::string& path, bool resume,
                             const RecordSink& on_record = {});
 

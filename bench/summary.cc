@@ -116,6 +116,10 @@ json ToJson(const BenchSummary& s) {
   j["missing_indices"] = s.missing;
   // Only when there are some, so the summaries of plausible runs stay byte for byte.
   if (s.warned > 0) j["matches_with_warnings"] = s.warned;
+  if (!s.builds.empty()) {
+    j["mixed_builds"] = true;
+    j["builds"] = s.builds;
+  }
   return j;
 }
 
@@ -134,6 +138,17 @@ json IntervalJson(const MeanCi& m, const char* method) {
 std::string IntervalText(const MeanCi& m, const char* num) {
   if (!m.shown) return Num(num, m.mean) + " (" + kSmallNNote + ")";
   return Num(num, m.mean) + " [" + Num(num, m.lo) + ", " + Num(num, m.hi) + "]";
+}
+
+std::string MixedBuildsText(const std::vector<json>& builds) {
+  if (builds.empty()) return "";
+  std::string t = "  Mixed builds (--allow-mixed-builds): the records are of " +
+                  std::to_string(builds.size()) + " builds:\n";
+  for (const json& b : builds) {
+    t += "    " + (b.is_null() ? std::string("unknown (records without run.build)") : b.dump()) +
+         "\n";
+  }
+  return t;
 }
 
 std::string HumanSummary(const BenchSummary& s) {
@@ -174,6 +189,7 @@ std::string HumanSummary(const BenchSummary& s) {
     o << "  Warning: " << s.warned << " of " << s.matches
       << " matches had implausible vision (found rates; their records' \"warnings\").\n";
   }
+  o << MixedBuildsText(s.builds);
   return o.str();
 }
 

@@ -42,6 +42,9 @@ struct BenchSummary {
   std::vector<std::int64_t> missing;       ///< indices of the run absent (set by the caller)
   bool partial = false;                    ///< merge --partial: a summary of part of the run
   int warned = 0;  ///< matches with a plausibility warning (their records' "warnings")
+  /// The distinct builds of the records (null: unknown) when they are not all one
+  /// build (--allow-mixed-builds, bench::MixedBuilds); empty when they are.
+  std::vector<nlohmann::ordered_json> builds;
 };
 
 /// Summary of the records (any order; duplicates of an index are an error).
@@ -56,6 +59,10 @@ nlohmann::ordered_json IntervalJson(const MeanCi& m, const char* method);
 
 /// "3.80 [3.43, 4.20]" (each number printed with printf's `num`), or "3.80 (n too small)".
 std::string IntervalText(const MeanCi& m, const char* num = "%.2f");
+
+/// Lines saying that records of several builds were summarised, each build in full
+/// (its JSON); "" for no builds.
+std::string MixedBuildsText(const std::vector<nlohmann::ordered_json>& builds);
 
 /// A human table of the summary, every figure with its unit.
 std::string HumanSummary(const BenchSummary& s);

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "common/hash.h"
+#include "io/build_info.h"
 #include "io/files.h"
 #include "io/pattern_io.h"
 #include "io/scenario_io.h"
@@ -271,7 +272,19 @@ json RunJson(const match::MatchOptions& o, std::uint64_t base_seed, std::int64_t
                            {"gain_per_min", f.color_drift->gain_per_min}};
     }
   }
+  // Last, so the keys above keep their place in every record.
+  run["build"] = BuildJson();
+  run["cpu"] = CpuJson();
   return run;
+}
+
+json RunProper(const json& run) {
+  json proper = run;
+  if (proper.is_object()) {
+    proper.erase("build");
+    proper.erase("cpu");
+  }
+  return proper;
 }
 
 json ToJson(const Record& rec, bool timing) {

@@ -28,10 +28,16 @@ inline constexpr std::size_t kMaxJsonlBytes = std::size_t{4} << 30;
 /// The program's version, as records carry it ("0.2.0").
 const char* ProgramVersion();
 
-/// The "run" object: what defines a run. `base` is the run's options before any
-/// per-match side swap; `config_hash` the FNV-1a of the --config file, if any.
+/// The "run" object: what defines a run, then the "build" and "cpu" that make it
+/// (io/build_info.h). `base` is the run's options before any per-match side swap;
+/// `config_hash` the FNV-1a of the --config file, if any.
 json RunJson(const match::MatchOptions& base, std::uint64_t base_seed, std::int64_t matches,
              std::optional<std::uint64_t> config_hash);
+
+/// The run less its "build" and "cpu" (io/build_info.h): what records of one run share
+/// whatever binary and machine wrote them. merge and --resume compare the builds apart,
+/// and the CPUs not at all.
+json RunProper(const json& run);
 
 /// One record: the run it belongs to and the match's result.
 struct Record {

@@ -24,7 +24,7 @@ struct AblateArgs {
   double duration_s = 300.0;
   match::Mode mode = match::Mode::kTruth;
   std::uint64_t seed = 1;
-  bool json = false, resume = false, check_invariants = false;
+  bool json = false, resume = false, check_invariants = false, allow_mixed_builds = false;
   bench::AblateDrill drill = bench::AblateDrill::kPosture;
   bench::Plant plant = bench::Plant::kDynamic;
 };
@@ -83,6 +83,13 @@ void WritePlot(const std::string& path, const nlohmann::ordered_json& r) {
   }
 }
 
+// Marks a report made of records of several builds (--allow-mixed-builds).
+void MarkBuilds(const std::vector<io::json>& builds, nlohmann::ordered_json* r) {
+  if (builds.empty()) return;
+  (*r)["mixed_builds"] = true;
+  (*r)["builds"] = builds;
+}
+
 void Print(const nlohmann::ordered_json& r, bool json) {
   if (json) {
     std::cout << r.dump(2) << "\n";
@@ -97,11 +104,12 @@ void Print(const nlohmann::ordered_json& r, bool json) {
 namespace sb::tools {
 
 int MergeAblation(const std::string& design, const std::vector<std::string>& paths, bool json,
-                  const std::string& plot, bool partial) {
+                  const std::string& plot, bool partial, bool mixed_builds) {
   namespace fs = std::filesystem;
   io::CheckOutputPath("--plot", plot, {design}, /*image=*/true);
   bench::AblateOptions a;
   a.design = io::LoadAblationDesign(design);
+  a.allow_mixed_builds = mixed_builds;
   std::vector<std::string> files;
   for (const std::string& p : paths) {
     if (fs::is_directory(p)) {
@@ -139,6 +147,7 @@ int MergeAblation(const std::string& design, const std::vector<std::string>& pat
   }
   r["partial"] = absent > 0;
   r["missing"] = absent;
+  MarkBuilds(bench::MixedBuilds(all), &r);
   WritePlot(plot, r);
   Print(r, json);
   return 0;
@@ -165,6 +174,9 @@ void AddAblateCommand(CLI::App& app, Handler* run) {
   auto* o_out =
       c->add_option("--out", a->out, "folder of one resumable JSONL file per cell (cell-KK.jsonl)");
   auto* o_resume = c->add_flag("--resume", a->resume, "continue the cells in --out");
+  auto* o_mixed = c->add_flag("--allow-mixed-builds", a->allow_mixed_builds,
+                              "with --resume: keep the cells' records of another build (the "
+                              "report lists the builds)");
   auto* o_shard = c->add_option("--shard", a->shard,
                                 "run shard i/N of every cell (merge --design combines them)");
   c->add_option("--plot", a->plot, "PNG forest plot of the effects");
@@ -185,6 +197,8 @@ void AddAblateCommand(CLI::App& app, Handler* run) {
       Refuse(o_plant->count() && !(drill && a->drill == bench::AblateDrill::kPosture),
              "--plant applies to --drill posture only");
       Refuse(o_resume->count() && !o_out->count(), "--resume needs --out DIR");
+      Refuse(o_mixed->count() && !o_resume->count(),
+             "--allow-mixed-builds applies to --resume only");
       io::AblationOverrides over;
       if (o_matches->count()) over.matches = a->matches;
       if (o_dur->count()) over.duration_s = a->duration_s;
@@ -196,6 +210,7 @@ void AddAblateCommand(CLI::App& app, Handler* run) {
       opt.out_dir = a->out;
       opt.resume = a->resume;
       opt.check_invariants = a->check_invariants;
+      opt.allow_mixed_builds = a->allow_mixed_builds;
       if (!a->shard.empty()) {
         std::tie(opt.shard_index, opt.shard_count) = bench::ParseShard(a->shard);
       }
@@ -213,14 +228,19 @@ void AddAblateCommand(CLI::App& app, Handler* run) {
           bench::ShardIndices(opt.design.matches, opt.shard_index, opt.shard_count).size());
       bench::ProgressLine line(per_cell * static_cast<int>(opt.design.cells.size()), "matches");
       int shown = 0;
-      const auto cells = bench::RunAblation(opt, [&](int done, int) {
-        while (shown < done) {
-          line.Tick();
-          ++shown;
-        }
-      });
+      std::vector<io::json> builds;
+      const auto cells = bench::RunAblation(
+          opt,
+          [&](int done, int) {
+            while (shown < done) {
+              line.Tick();
+              ++shown;
+            }
+          },
+          &builds);
       line.Finish();
-      const nlohmann::ordered_json r = bench::AblationReport(opt.design, cells);
+      nlohmann::ordered_json r = bench::AblationReport(opt.design, cells);
+      MarkBuilds(builds, &r);
       WritePlot(a->plot, r);
       Print(r, a->json);
       return 0;

@@ -36,6 +36,7 @@ struct BenchArgs {
   std::string out, shard, sweep, plot, vision_plot, config, rss_log, camera;
   DrillKind drill = DrillKind::kShoot;
   bool json = false, resume = false, check_invariants = false, strict = false;
+  bool allow_mixed_builds = false;
   bench::Plant plant = bench::Plant::kDynamic;
   int trials = 50;
   double time_limit_s = 8.0;
@@ -44,7 +45,7 @@ struct BenchArgs {
 struct MergeArgs {
   std::vector<std::string> files;
   std::string design, plot;
-  bool json = false, partial = false;
+  bool json = false, partial = false, allow_mixed_builds = false;
 };
 
 void PrintSummary(const bench::BenchSummary& s, bool json) {
@@ -99,6 +100,9 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
       c->add_option("--out", a->out, "JSONL file, one line per match, appended as each ends");
   auto* o_resume =
       c->add_flag("--resume", a->resume, "continue --out: play only the matches missing from it");
+  auto* o_mixed = c->add_flag("--allow-mixed-builds", a->allow_mixed_builds,
+                              "with --resume: keep the file's records of another build (the "
+                              "summary lists the builds)");
   auto* o_inv =
       c->add_flag("--check-invariants", a->check_invariants,
                   "goal-rate bench: check the invariants of docs/RELIABILITY.md every frame; "
@@ -153,6 +157,8 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
              "--plot applies to --sweep and --drill posture only");
       Refuse(!sweep && o_vplot->count(), "--vision-plot applies to --sweep only");
       Refuse(o_resume->count() && !o_out->count(), "--resume needs --out FILE");
+      Refuse(o_mixed->count() && !o_resume->count(),
+             "--allow-mixed-builds applies to --resume only");
       Refuse(o_plant->count() && !(drill && a->drill == DrillKind::kPosture),
              "--plant applies to --drill posture only");
       bench::BenchOptions b;
@@ -177,6 +183,7 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
       b.jobs = a->jobs;
       b.seed = a->seed;
       b.check_invariants = a->check_invariants;
+      b.allow_mixed_builds = a->allow_mixed_builds;
       if (!a->shard.empty()) std::tie(b.shard_index, b.shard_count) = bench::ParseShard(a->shard);
       ApplyControllerOptions(*ctl, o_home->count() > 0, o_away->count() > 0, &b.match);
       b.match.patterns = ApplyPatternOptions(*pat, b.match.patterns);
@@ -363,6 +370,7 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
       }
 
       std::vector<match::MatchResult> results;
+      std::vector<io::json> builds;  // --resume --allow-mixed-builds: the file's builds
       // Resident memory as each match ends, to show it flat over a long soak.
       std::unique_ptr<std::FILE, int (*)(std::FILE*)> rss(nullptr, &std::fclose);
       if (!a->rss_log.empty()) {
@@ -385,6 +393,7 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
                        fr.reused, fr.played);
         }
         results = std::move(fr.results);
+        builds = std::move(fr.builds);
       } else {
         results = bench::RunBench(b, sink);
       }
@@ -398,7 +407,8 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
         first_warning = "match " + std::to_string(r.index) + ": " + r.warnings.front();
         break;
       }
-      const bench::BenchSummary summary = SummaryOf(std::move(results), {});
+      bench::BenchSummary summary = SummaryOf(std::move(results), {});
+      summary.builds = std::move(builds);
       PrintSummary(summary, a->json);
       if (b.check_invariants) {
         std::fprintf(stderr, "invariants: 0 violations in %zu matches\n", played);
@@ -424,10 +434,14 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
                                   "the files are cells of this ablation design: print its report")
                        ->check(CLI::ExistingFile);
   auto* o_mplot = mc->add_option("--plot", m->plot, "with --design: PNG forest plot");
+  mc->add_flag("--allow-mixed-builds", m->allow_mixed_builds,
+               "merge records of different builds (run.build) or of no recorded build; the "
+               "summary says so and lists the builds");
   mc->callback([=] {
     *run = [=]() -> int {
       if (o_design->count()) {
-        return MergeAblation(m->design, m->files, m->json, m->plot, m->partial);
+        return MergeAblation(m->design, m->files, m->json, m->plot, m->partial,
+                             m->allow_mixed_builds);
       }
       Refuse(o_mplot->count() > 0, "--plot applies to merge --design only");
       for (const auto& f : m->files) {
@@ -436,6 +450,8 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
       std::vector<bench::SourcedRecord> all;
       for (const auto& f : m->files) bench::AddSourcedRecords(io::ReadJsonl(f), f, &all);
       std::vector<std::int64_t> missing = bench::CheckRecords(all);
+      if (!m->allow_mixed_builds) bench::CheckBuilds(all);
+      std::vector<io::json> builds = bench::MixedBuilds(all);
       std::vector<match::MatchResult> results;
       for (auto& s : all) results.push_back(std::move(s.record.result));
       if (!missing.empty()) {
@@ -447,6 +463,7 @@ void AddBenchCommands(CLI::App& app, Handler* run) {
       }
       bench::BenchSummary s = SummaryOf(std::move(results), missing);
       s.partial = !missing.empty();
+      s.builds = std::move(builds);
       PrintSummary(s, m->json);
       return 0;
     };

@@ -89,8 +89,9 @@ void AddBenchCommands(CLI::App& app, Handler* run);
 void AddAblateCommand(CLI::App& app, Handler* run);
 /// `merge --design D PATHS`: an ablation's cell files (or folders of them) into its
 /// report; exit 1 when matches are missing unless `partial` (the report then says so).
+/// Records of several builds are refused unless `mixed_builds` (the report lists them).
 int MergeAblation(const std::string& design, const std::vector<std::string>& paths, bool json,
-                  const std::string& plot, bool partial);
+                  const std::string& plot, bool partial, bool mixed_builds);
 /// Adds `soccerbench tune`.
 void AddTuneCommand(CLI::App& app, Handler* run);
 /// Adds `soccerbench serve` and `soccerbench client` (FIRASim / VSSReferee protocol).

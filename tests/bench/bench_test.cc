@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <set>
 
 #include "bench/summary.h"
@@ -146,6 +147,60 @@ TEST(BenchTest, CheckRecordsRefusesOtherRunsAndDuplicatesAndListsMissingIndices)
         << e.what();
   }
   EXPECT_THROW(CheckRecords({rec(6, run)}), io::ConfigError);  // beyond the run's matches
+}
+
+// Builds are compared apart from runs: a record of another build is still of this run
+// (CheckRecords), but CheckBuilds refuses it, naming the key; one without a build (an
+// older soccerbench) is an unknown build; the CPU is never compared.
+TEST(BenchTest, CheckBuildsRefusesOtherAndUnknownBuildsButNotOtherCpus) {
+  const io::json run = RunIdentity(Short(4));
+  auto rec = [&](std::int64_t i, const io::json& r) {
+    io::Record x;
+    x.run = r;
+    x.result.index = i;
+    return SourcedRecord{x, "f.jsonl:" + std::to_string(i + 1)};
+  };
+  auto message = [](const std::function<void()>& f) {
+    try {
+      f();
+    } catch (const io::ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  io::json built = run, old = run, cpu = run;
+  built["build"]["flags"] = "-O0";
+  old.erase("build");
+  cpu["cpu"]["features"]["avx2"] = !run.at("cpu").at("features").value("avx2", false);
+  cpu["cpu"]["model"] = "Other CPU";
+  const std::vector<SourcedRecord> mixed = {rec(0, run), rec(1, built), rec(2, old), rec(3, cpu)};
+  EXPECT_TRUE(CheckRecords(mixed).empty());  // one run, whatever the builds
+  EXPECT_EQ(message([&] {
+              CheckBuilds({rec(0, run), rec(1, built)});
+            }),
+            "f.jsonl:2: record of a different build than f.jsonl:1 (run.build.flags: \"" +
+                run.at("build").at("flags").get<std::string>() +
+                "\" vs \"-O0\"); --allow-mixed-builds accepts it");
+  EXPECT_EQ(message([&] {
+              CheckBuilds({rec(0, run), rec(1, built)}, &run.at("build"), "this build");
+            }),
+            "f.jsonl:2: record of a different build than this build (run.build.flags: \"" +
+                run.at("build").at("flags").get<std::string>() +
+                "\" vs \"-O0\"); --allow-mixed-builds accepts it");
+  EXPECT_EQ(message([&] {
+              CheckBuilds({rec(2, old), rec(0, run)});
+            }),
+            "f.jsonl:3: record of an unknown build (no run.build: written before records named "
+            "their build); --allow-mixed-builds accepts it");
+  EXPECT_EQ(message([&] { CheckBuilds({rec(0, run), rec(3, cpu)}); }), "(no error)");
+  // The distinct builds, in order, null for the unknown; none when all are one build.
+  EXPECT_EQ(MixedBuilds(mixed),
+            (std::vector<io::json>{run.at("build"), built.at("build"), nullptr}));
+  EXPECT_TRUE(MixedBuilds({rec(0, run), rec(3, cpu)}).empty());
+  EXPECT_TRUE(MixedBuilds({rec(0, run)}, &run.at("build")).empty());
+  EXPECT_EQ(MixedBuilds({rec(2, old)}), (std::vector<io::json>{nullptr}));
+  EXPECT_EQ(MixedBuilds({rec(1, built)}, &run.at("build")),
+            (std::vector<io::json>{run.at("build"), built.at("build")}));
 }
 
 TEST(BenchTest, ResumeAfterAKilledWriterGivesTheUninterruptedSummary) {

@@ -28,6 +28,17 @@ def main():
         for r in records(sys.argv[2]):
             r["run"][key] = value
             print(json.dumps(r))
+    elif cmd == "setrun":  # set a dotted run field (build.commit), or drop it with "-"
+        keys, value = sys.argv[3].split("."), sys.argv[4]
+        for r in records(sys.argv[2]):
+            obj = r["run"]
+            for k in keys[:-1]:
+                obj = obj[k]
+            if value == "-":
+                del obj[keys[-1]]
+            else:
+                obj[keys[-1]] = json.loads(value)
+            print(json.dumps(r))
     else:
         sys.exit("unknown command " + cmd)
 

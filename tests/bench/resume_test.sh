@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # An interrupted bench loses nothing: records are appended as each match ends,
 # and --resume plays only the missing ones and ends with exactly the summary of
-# an uninterrupted run. Usage: resume_test.sh SOCCERBENCH
+# an uninterrupted run; a file of another build is continued only with
+# --allow-mixed-builds (the summary lists the builds), one of another CPU always.
+# Usage: resume_test.sh SOCCERBENCH
 set -euo pipefail
 bin="$1"
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -44,4 +46,29 @@ rc=$?
 set -e
 test "$rc" -eq 2
 grep -q "run.latency_ms: 70 vs 35" "$dir/err.txt"
+# 4. A file of another build (its commit edited) is not continued, and is left as it was ...
+py() { python3 "$here/jsonl.py" "$@"; }
+head -n 7 "$dir/full.jsonl" > "$dir/seven.jsonl"
+py setrun "$dir/seven.jsonl" build.commit '"0000000000000000000000000000000000000000"' > "$dir/other.jsonl"
+cp "$dir/other.jsonl" "$dir/other.before"
+set +e
+"$bin" bench "${args[@]}" --resume --out "$dir/other.jsonl" 2> "$dir/err.txt"
+rc=$?
+set -e
+test "$rc" -eq 2
+grep -q "other.jsonl:1: record of a different build than this build (run.build.commit: .* vs \"0\{40\}\"); --allow-mixed-builds accepts it" "$dir/err.txt"
+cmp "$dir/other.jsonl" "$dir/other.before"
+# ... unless --allow-mixed-builds: the missing match is played and the summary lists both builds.
+"$bin" bench "${args[@]}" --resume --allow-mixed-builds --out "$dir/other.jsonl" --json > "$dir/mixed.json" 2> /dev/null
+python3 - "$dir/full.json" "$dir/mixed.json" "$dir/full.jsonl" <<'PY'
+import json, sys
+full, mixed = (json.load(open(p)) for p in sys.argv[1:3])
+this = json.loads(open(sys.argv[3]).readline())["run"]["build"]
+assert mixed.pop("mixed_builds") is True and mixed.pop("builds") == [this, dict(this, commit="0" * 40)], mixed
+assert mixed == full, (mixed, full)
+PY
+# 5. Another CPU's file is continued as this run's.
+py setrun "$dir/seven.jsonl" cpu.model '"Other CPU"' > "$dir/cpu.jsonl"
+"$bin" bench "${args[@]}" --resume --out "$dir/cpu.jsonl" --json > "$dir/cpu.json" 2> /dev/null
+diff "$dir/full.json" "$dir/cpu.json"
 echo "resume: the uninterrupted summary"

@@ -2,7 +2,8 @@
 # A benchmark split into 2 shards and merged gives exactly the summary and the
 # records (minus "timing") of one run; --jobs 2 gives those of --jobs 1; shards
 # hold whole swapped pairs; merge refuses records of another run, and with matches
-# missing exits 1 unless --partial (then the summary says "partial"). Usage: shard_merge_test.sh SOCCERBENCH MODE DURATION_S
+# missing exits 1 unless --partial (then the summary says "partial"); records of another
+# build (run.build) are refused unless --allow-mixed-builds, of another CPU taken. Usage: shard_merge_test.sh SOCCERBENCH MODE DURATION_S
 set -euo pipefail
 bin="$1"
 mode="$2"
@@ -50,4 +51,55 @@ set -e
 test "$rc" -eq 2
 grep -q "other.jsonl:1: record of a different run" "$dir/err.txt"
 grep -q "run.latency_ms: 35 vs 70" "$dir/err.txt"
+# The records name their build: the commit of this checkout (built from one), else unknown.
+root="$(cd "$here/../.." && pwd -P)"
+want=unknown
+if [ "$(git -C "$root" rev-parse --show-toplevel 2> /dev/null)" = "$root" ]; then
+  want="$(git -C "$root" rev-parse HEAD)"
+fi
+python3 - "$dir/s0.jsonl" "$want" <<'PY'
+import json, sys
+r = json.loads(open(sys.argv[1]).readline())
+b, c = r["run"]["build"], r["run"]["cpu"]
+assert b["commit"] == sys.argv[2], "built at %s, the checkout is at %s: rebuild" % (b["commit"], sys.argv[2])
+assert (b["dirty"] is None) == (b["commit"] == "unknown") and b["dirty"] in (None, True, False), b
+assert "-ffp-contract=off" in b["flags"] and " -W" not in " " + b["flags"], b
+assert b["compiler"] and set(b["libraries"]) == {"box2d", "opencv", "osmesa", "fuzzylite", "protobuf", "eigen"}, b
+assert set(c["features"]) <= {"sse4.2", "avx", "avx2", "avx512f", "fma"} and c["arch"], c
+PY
+# Records of another build (one commit edited) are refused, naming the key ...
+py setrun "$dir/s1.jsonl" build.commit '"0000000000000000000000000000000000000000"' > "$dir/built.jsonl"
+set +e
+"$bin" merge "$dir/s0.jsonl" "$dir/built.jsonl" 2> "$dir/err.txt"
+rc=$?
+set -e
+test "$rc" -eq 2
+grep -q "built.jsonl:1: record of a different build than $dir/s0.jsonl:1 (run.build.commit: .* vs \"0000000000000000000000000000000000000000\"); --allow-mixed-builds" "$dir/err.txt"
+# ... and taken with --allow-mixed-builds: the same figures, the summary saying so.
+"$bin" merge "$dir/s0.jsonl" "$dir/built.jsonl" --allow-mixed-builds --json > "$dir/mixed.json"
+python3 - "$dir/one.json" "$dir/mixed.json" <<'PY'
+import json, sys
+one, mixed = (json.load(open(p)) for p in sys.argv[1:3])
+assert mixed.pop("mixed_builds") is True, mixed
+builds = mixed.pop("builds")
+assert len(builds) == 2 and builds[1]["commit"] == "0" * 40 and builds[0]["commit"] != "0" * 40, builds
+assert mixed == one, (mixed, one)
+assert "mixed_builds" not in one and "builds" not in one
+PY
+"$bin" merge "$dir/s0.jsonl" "$dir/built.jsonl" --allow-mixed-builds > "$dir/mixed.txt"
+grep -q "Mixed builds (--allow-mixed-builds): the records are of 2 builds" "$dir/mixed.txt"
+# Records written before records named their build: an unknown build, refused alike.
+py setrun "$dir/s1.jsonl" build - > "$dir/old.jsonl"
+set +e
+"$bin" merge "$dir/s0.jsonl" "$dir/old.jsonl" 2> "$dir/err.txt"
+rc=$?
+set -e
+test "$rc" -eq 2
+grep -q "old.jsonl:1: record of an unknown build (no run.build" "$dir/err.txt"
+"$bin" merge "$dir/s0.jsonl" "$dir/old.jsonl" --allow-mixed-builds --json > "$dir/mixed.json"
+python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); assert j["mixed_builds"] is True and j["builds"][1] is None and len(j["builds"]) == 2, j' "$dir/mixed.json"
+# Another CPU alone is no other build: shards of two machines merge as one run.
+py setrun "$dir/s1.jsonl" cpu '{"arch": "x86_64", "model": "Other CPU", "features": {"sse4.2": true, "avx": false, "avx2": false, "avx512f": false, "fma": false}}' > "$dir/cpu.jsonl"
+"$bin" merge "$dir/s0.jsonl" "$dir/cpu.jsonl" --json > "$dir/cpu.json"
+diff "$dir/one.json" "$dir/cpu.json"
 echo "shard merge ($mode): identical summaries and records"

@@ -3,12 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <iomanip>
+#include <opencv2/core/utility.hpp>
 #include <set>
 #include <sstream>
 
@@ -218,6 +220,81 @@ TEST(RecordTest, EveryRunInputBesidesTheConfigChangesTheRunObject) {
   EXPECT_TRUE(FirstDifference(base, RunJson(MatchOptions{}, 1, 10, 0x1234u)));
   EXPECT_FALSE(FirstDifference(base, RunJson(MatchOptions{}, 1, 10, std::nullopt)));
   EXPECT_EQ(base.at("version").get<std::string>(), ProgramVersion());
+}
+
+// What a shell command prints, trailing newline dropped ("" when it fails).
+std::string Output(const std::string& command) {
+  std::string out;
+  if (std::FILE* p = popen(command.c_str(), "r")) {
+    char buf[256];
+    while (std::fgets(buf, sizeof buf, p)) out += buf;
+    if (pclose(p) != 0) return "";
+  }
+  while (!out.empty() && out.back() == '\n') out.pop_back();
+  return out;
+}
+
+// The run names the build and the CPU that made it, checked against independent readers:
+// git for the commit, the OpenCV library for its version, /proc/cpuinfo for the features.
+TEST(RecordTest, TheRunNamesItsBuildAndCpu) {
+  const json run = RunJson(MatchOptions{}, 1, 10, std::nullopt);
+  const json& b = run.at("build");
+  const std::string src = std::filesystem::canonical(SB_SOURCE_DIR).string();
+  const std::string top = Output("git -C '" + src + "' rev-parse --show-toplevel 2>/dev/null");
+  const bool checkout = !top.empty() && std::filesystem::canonical(top).string() == src;
+  if (checkout) {
+    EXPECT_EQ(b.at("commit"), Output("git -C '" + src + "' rev-parse HEAD"))
+        << "a build older than the checkout: rebuild";
+    EXPECT_TRUE(b.at("dirty").is_boolean()) << b;
+  } else {
+    EXPECT_EQ(b.at("commit"), "unknown");
+    EXPECT_TRUE(b.at("dirty").is_null()) << b;
+  }
+  const std::string flags = b.at("flags").get<std::string>();
+  EXPECT_NE(flags.find("-ffp-contract=off"), std::string::npos) << flags;
+  EXPECT_EQ((" " + flags).find(" -W"), std::string::npos) << "warning options: " << flags;
+  EXPECT_FALSE(b.at("compiler").get<std::string>().empty());
+  const json& lib = b.at("libraries");
+  EXPECT_EQ(lib.at("opencv"), cv::getVersionString());
+  for (const char* name : {"box2d", "fuzzylite", "protobuf", "eigen"}) {
+    const std::string v = lib.at(name).get<std::string>();
+    EXPECT_TRUE(!v.empty() &&
+                std::all_of(v.begin(), v.end(),
+                            [](unsigned char c) { return std::isdigit(c) || c == '.'; }))
+        << name << ": " << v;
+  }
+  EXPECT_TRUE(lib.at("osmesa").is_null() || lib.at("osmesa").is_string()) << lib;
+  // The CPU: every feature named, as the kernel lists it.
+  const json& cpu = run.at("cpu");
+  std::ifstream info("/proc/cpuinfo");
+  std::string line, listed;
+  while (std::getline(info, line)) {
+    if (line.rfind("flags", 0) == 0) {
+      listed = line.substr(line.find(':') + 1) + " ";
+      break;
+    }
+  }
+  if (cpu.at("arch") == "x86_64" && !listed.empty()) {
+    const std::vector<std::pair<const char*, const char*>> names = {{"sse4.2", "sse4_2"},
+                                                                    {"avx", "avx"},
+                                                                    {"avx2", "avx2"},
+                                                                    {"avx512f", "avx512f"},
+                                                                    {"fma", "fma"}};
+    for (const auto& [ours, kernel] : names) {
+      EXPECT_EQ(cpu.at("features").at(ours).get<bool>(),
+                listed.find(std::string(" ") + kernel + " ") != std::string::npos)
+          << ours;
+    }
+  }
+  // One binary on one machine: the same fingerprint every time; the run proper is the
+  // run less exactly these two.
+  EXPECT_EQ(RunJson(MatchOptions{}, 1, 10, std::nullopt), run);
+  json less = run;
+  less.erase("build");
+  less.erase("cpu");
+  EXPECT_EQ(RunProper(run), less);
+  EXPECT_EQ(RunProper(less), less);
+  EXPECT_EQ(run.size(), less.size() + 2);
 }
 
 // Sides and placement are in the run object only when not the defaults: the records of
