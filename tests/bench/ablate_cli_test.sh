@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # `ablate` from the command line: two shards merged with `merge --design` give the
 # report of one run; --resume plays nothing more; a forest plot is written; a half-merged
-# design exits 1 and counts what is missing (--partial: a report marked partial); a bad design exits 2 with file:line and
+# design exits 1 and counts what is missing (--partial: a report marked partial); cells of
+# another build are refused unless --allow-mixed-builds; a bad design exits 2 with file:line and
 # leaves no output. Usage: ablate_cli_test.sh SOCCERBENCH
 set -euo pipefail
 bin="$1"
@@ -57,6 +58,41 @@ grep -q "8 matches of the design are missing; --partial" "$dir/half.err"
 python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); assert j["partial"] is True and j["missing"] == 8 and all(c["missing"] == 2 for c in j["cells"]), j' "$dir/half.json"
 "$bin" merge --design "$dir/d.yaml" "$dir"/sh/cell-0*.shard-0of2.jsonl --partial > "$dir/half.txt" 2> /dev/null
 grep -q "^partial: 8 matches of the design are missing" "$dir/half.txt"
+# Cells of another build (one file's commit edited): merge --design and ablate --resume
+# refuse them, naming the file; --allow-mixed-builds takes them and the report says so.
+here="$(cd "$(dirname "$0")" && pwd)"
+zeros='"0000000000000000000000000000000000000000"'
+f="$dir/sh/cell-01.shard-1of2.jsonl"
+python3 "$here/jsonl.py" setrun "$f" build.commit "$zeros" > "$dir/edited" && mv "$dir/edited" "$f"
+set +e
+"$bin" merge --design "$dir/d.yaml" "$dir/sh" 2> "$dir/mixed.err"
+rc=$?
+set -e
+test "$rc" -eq 2
+grep -q "cell-01.shard-1of2.jsonl:1: record of a different build than .*cell-00.shard-0of2.jsonl:1 (run.build.commit: " "$dir/mixed.err"
+"$bin" merge --design "$dir/d.yaml" "$dir/sh" --allow-mixed-builds --json > "$dir/mixed.json"
+python3 - "$dir/merged.json" "$dir/mixed.json" <<'PY'
+import json, sys
+a, b = (json.load(open(p)) for p in sys.argv[1:3])
+assert b.pop("mixed_builds") is True and [x["commit"] for x in b.pop("builds")][1] == "0" * 40, b
+assert a == b, "the figures differ"
+PY
+"$bin" merge --design "$dir/d.yaml" "$dir/sh" --allow-mixed-builds | grep -q "Mixed builds (--allow-mixed-builds): the records are of 2 builds"
+f="$dir/one/cell-02.jsonl"
+python3 "$here/jsonl.py" setrun "$f" build.commit "$zeros" > "$dir/edited" && mv "$dir/edited" "$f"
+set +e
+"$bin" ablate "$dir/d.yaml" --out "$dir/one" --resume 2> "$dir/mixed.err" > /dev/null
+rc=$?
+set -e
+test "$rc" -eq 2
+grep -q "cell-02.jsonl:1: record of a different build than this build" "$dir/mixed.err"
+"$bin" ablate "$dir/d.yaml" --out "$dir/one" --resume --allow-mixed-builds --json > "$dir/mixed.json" 2> /dev/null
+python3 - "$dir/one.json" "$dir/mixed.json" <<'PY'
+import json, sys
+a, b = (json.load(open(p)) for p in sys.argv[1:3])
+assert b.pop("mixed_builds") is True and len(b.pop("builds")) == 2, b
+assert a == b, "the figures differ"
+PY
 # A bad design: exit 2, file:line:key, no output folder.
 printf 'factors:\n  motion: [fuzzy, proportional]\n  fuzzy_backward: [true, false]\n' > "$dir/bad.yaml"
 set +e

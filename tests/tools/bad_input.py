@@ -10,6 +10,7 @@ its folder (no partial output, no temporary), and finish within the timeout.
 The case list below is the single source: the table in docs/RELIABILITY.md is
 generated from it, and check-doc fails when the two drift apart.
 """
+import json
 import os
 import struct
 import subprocess
@@ -105,6 +106,36 @@ def symlink_to_dir(d):
 
 def mkdir(name):
     return lambda d: os.mkdir(os.path.join(d, name))
+
+
+BINARY = []  # the soccerbench under test, for setups that need its records
+RECORDS_RUN = "--matches 4 --duration 1 --mode truth"
+
+
+def bench_records(files):
+    """A setup: a 4-match truth bench's records split into files {name: (indices, edit)},
+    edit(run) changing each record's run object."""
+    def setup(d):
+        path = os.path.join(d, "all.jsonl")
+        subprocess.run([BINARY[0], "bench"] + RECORDS_RUN.split() + ["--out", path],
+                       check=True, capture_output=True)
+        records = [json.loads(line) for line in open(path)]
+        os.remove(path)
+        for name, (indices, edit) in files.items():
+            with open(os.path.join(d, name), "w") as f:
+                for r in records:
+                    if r["index"] in indices:
+                        edit(r["run"])
+                        f.write(json.dumps(r) + "\n")
+    return setup
+
+
+def other_commit(run):
+    run["build"]["commit"] = "0" * 40
+
+
+def no_build(run):
+    del run["build"]
 
 
 CASES = [
@@ -447,6 +478,23 @@ CASES = [
     Case("output", "merge: the partial record of an interrupted serve", "merge {d}/r.jsonl",
          "r.jsonl:1: a partial record (serve interrupted at 2.5 s), not a whole match: remove the line",
          files={"r.jsonl": '{"partial": true, "played_s": 2.5, "run": {"matches": 1}}\n'}),
+    Case("output", "merge: shards of two builds", "merge {d}/s0.jsonl {d}/s1.jsonl",
+         "{d}/s1.jsonl:1: record of a different build than {d}/s0.jsonl:1 (run.build.commit: ",
+         setup=bench_records({"s0.jsonl": ({0, 1}, lambda run: None),
+                              "s1.jsonl": ({2, 3}, other_commit)})),
+    Case("output", "merge: records of no recorded build (an older soccerbench)", "merge {d}/r.jsonl",
+         "{d}/r.jsonl:1: record of an unknown build (no run.build: written before records named "
+         "their build); --allow-mixed-builds accepts it",
+         setup=bench_records({"r.jsonl": ({0, 1, 2, 3}, no_build)})),
+    Case("output", "bench --resume of another build's file",
+         "bench " + RECORDS_RUN + " --resume --out {d}/r.jsonl",
+         "{d}/r.jsonl:1: record of a different build than this build (run.build.commit: ",
+         setup=bench_records({"r.jsonl": ({0, 1}, other_commit)})),
+    Case("usage", "--allow-mixed-builds without --resume", "bench --allow-mixed-builds --matches 1",
+         "--allow-mixed-builds applies to --resume only"),
+    Case("usage", "ablate --allow-mixed-builds without --resume",
+         "ablate {d}/d.yaml --allow-mixed-builds", "--allow-mixed-builds applies to --resume only",
+         files={"d.yaml": "matches: 2\n"}),
     Case("usage", "--strict with --sweep", "bench --sweep noise=0,1 --strict --matches 1 --duration 1",
          "--strict applies to the goal-rate bench only"),
     Case("usage", "serve --wait-s 0", "serve --sync --wait-s 0", "'0' is not a number in [0.1, 86400]"),
@@ -511,6 +559,7 @@ def table():
 def main():
     if len(sys.argv) >= 3 and sys.argv[1] == "run":
         binary, no_osmesa = sys.argv[2], "--no-osmesa" in sys.argv
+        BINARY.append(binary)
         root = os.geteuid() == 0
         failed = 0
         for c in CASES:
