@@ -74,6 +74,17 @@ function(sb_add_module_subdirs)
   endforeach()
 endfunction()
 
+# Install layout (GNUInstallDirs): bin/soccerbench, its helpers in libexec/soccerbench/,
+# its data in share/soccerbench/. The program finds both relative to itself
+# (common/locations.h), so these relative paths are compiled in; rules: cmake/install.cmake.
+include(GNUInstallDirs)
+set(SB_INSTALL_HELPERDIR ${CMAKE_INSTALL_LIBEXECDIR}/soccerbench)
+set(SB_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/soccerbench)
+file(RELATIVE_PATH SB_HELPER_DIR_FROM_BIN ${CMAKE_INSTALL_FULL_BINDIR}
+     ${CMAKE_INSTALL_FULL_LIBEXECDIR}/soccerbench)
+file(RELATIVE_PATH SB_DATA_DIR_FROM_BIN ${CMAKE_INSTALL_FULL_BINDIR}
+     ${CMAKE_INSTALL_FULL_DATADIR}/soccerbench)
+
 add_subdirectory(common)
 add_subdirectory(sim)
 add_subdirectory(sim/camera)
@@ -98,3 +109,6 @@ if(SB_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(benchmarks)
 endif()
+
+# cmake --install and cpack -G DEB (after the targets they install).
+include(cmake/install.cmake)

@@ -6,7 +6,7 @@
 #include <cstdlib>
 
 #include "codec/module_abi.h"
-#include "common/companion.h"
+#include "common/locations.h"
 
 namespace sb::codec {
 
@@ -34,15 +34,15 @@ std::string FindModule() {
     }
     return env;
   }
-  const std::string beside = BesideExecutable(kModuleName);
-  if (!beside.empty() && IsFile(beside)) return beside;
-  const std::string built = SB_CODEC_MODULE_BUILD_PATH;
-  if (IsFile(built)) return built;
-  const std::string tried = beside.empty() || beside == built
-                                ? "not at " + built
-                                : "neither at " + beside + " nor at " + built;
-  throw std::runtime_error(std::string("codec: the image/video module ") + kModuleName + " is " +
-                           tried + "; set SOCCERBENCH_CODEC_MODULE to its path");
+  // The order is common/locations.h's.
+  std::string tried;
+  for (const std::string& p : HelperCandidates(kModuleName, SB_CODEC_MODULE_BUILD_PATH)) {
+    if (IsFile(p)) return p;
+    tried += (tried.empty() ? "" : ", ") + p;
+  }
+  throw std::runtime_error(std::string("codec: the image/video module ") + kModuleName +
+                           " is not at " + (tried.empty() ? "(no executable path)" : tried) +
+                           "; set SOCCERBENCH_CODEC_MODULE to its path");
 }
 
 const SbCodecTable* OpenModule(const std::string& path) {

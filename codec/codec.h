@@ -4,10 +4,10 @@
 // to map and ~30 MB; they live in the module soccerbench-codec.so, loaded on the
 // first call here, so a process that reads and writes no picture never maps them.
 //
-// The module is looked for at $SOCCERBENCH_CODEC_MODULE, then beside the running
-// executable, then where this build put it. Errors inside OpenCV come back as
-// codec::Error; a module that cannot be loaded is a std::runtime_error naming the
-// paths tried.
+// The module is looked for at $SOCCERBENCH_CODEC_MODULE, then where
+// common/locations.h says (installed, beside the executable, this build's). Errors
+// inside OpenCV come back as codec::Error; a module that cannot be loaded is a
+// std::runtime_error naming the paths tried.
 
 #include <cstdint>
 #include <stdexcept>

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "common/hash.h"
+#include "common/locations.h"
 #include "controller/fuzzy_shape.h"
 #include "controller/motion.h"
 #include "io/controller_io.h"
@@ -149,7 +150,8 @@ std::string CellLabel(const AblationDesign& d, const AblationCell& c) {
   return s;
 }
 
-AblationDesign LoadAblationDesign(const std::string& path, const AblationOverrides& over) {
+AblationDesign LoadAblationDesign(const std::string& given, const AblationOverrides& over) {
+  const std::string path = InputPath(given);  // its config: is relative to the file read
   const std::string bytes = ReadInputFile(path, kMaxYamlBytes);
   const YAML::Node root = LoadYamlString(bytes, path);
   StrictMap m(root, path);

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "common/locations.h"
 #include "io/rules_io.h"
 #include "io/yaml_util.h"
 
@@ -46,7 +47,8 @@ void ReadArrival(StrictMap& m, const std::string& key, controller::Arrival* a) {
   ValidateAt(m, key, *a);
 }
 
-ControllerFile LoadControllerFile(const std::string& path) {
+ControllerFile LoadControllerFile(const std::string& given) {
+  const std::string path = InputPath(given);  // its fll: is relative to the file read
   StrictMap m(LoadYamlFile(path), path);
   ControllerFile f;
   if (!m.Has("controller")) m.Fail(m.Raw("controller"), "controller", "is missing");

@@ -7,6 +7,7 @@
 
 #include "common/angle.h"
 #include "common/hash.h"
+#include "common/locations.h"
 #include "io/camera_io.h"
 #include "io/controller_io.h"
 #include "sim/sim.h"
@@ -628,7 +629,18 @@ void ReadMatchOptions(StrictMap& m, MatchOptions* o) {
   CheckPlacement(m, init, ball_node, robot_nodes);
 }
 
-Scenario LoadScenario(const std::string& path) {
+Scenario LoadScenario(const std::string& given) {
+  const std::string path = ScenarioPath(given);
+  if (path.empty()) {
+    // Neither a file nor a shipped scenario: say where both were looked for.
+    std::string where;
+    if (given.find('/') == std::string::npos) {
+      for (const std::string& d : DataDirs()) where += (where.empty() ? " in " : " or ") + d;
+      const bool ext = std::filesystem::path(given).extension() == ".yaml";
+      where = ", nor scenarios/" + given + (ext ? "" : ".yaml") + where;
+    }
+    throw ConfigError(given + ": no such file" + where);
+  }
   return ParseNode(LoadYamlFile(path), path, /*allow_expect=*/true);
 }
 
@@ -641,7 +653,8 @@ MatchOptions ParseMatchConfigNode(const YAML::Node& root, const std::string& nam
   return ParseNode(root, name, /*allow_expect=*/false, base).options;
 }
 
-MatchConfigFile LoadMatchConfigFile(const std::string& path, const MatchOptions& base) {
+MatchConfigFile LoadMatchConfigFile(const std::string& given, const MatchOptions& base) {
+  const std::string path = InputPath(given);
   // Read once: the same bytes are parsed and hashed.
   const std::string bytes = ReadInputFile(path, kMaxYamlBytes);
   const YAML::Node root = LoadYamlString(bytes, path);

@@ -20,7 +20,8 @@ using match::Scenario;
 /// Reads the match-options keys of a scenario / config mapping into *o.
 void ReadMatchOptions(StrictMap& m, MatchOptions* o);
 
-/// Loads a scenario file; throws ConfigError "file:line: key: message".
+/// Loads a scenario file, or an installed scenario by name ("kickoff": sb::ScenarioPath);
+/// throws ConfigError "file:line: key: message".
 Scenario LoadScenario(const std::string& path);
 
 /// Parses scenario text (`name` stands for the file in messages).

@@ -8,6 +8,8 @@
 #include <sstream>
 #include <vector>
 
+#include "common/locations.h"
+
 namespace sb::io {
 
 std::string At(const std::string& file, const YAML::Mark& m) {
@@ -70,7 +72,8 @@ class DocumentStart : public YAML::EventHandler {
 }  // namespace
 
 YAML::Node LoadYamlFile(const std::string& path) {
-  return LoadYamlString(ReadInputFile(path, kMaxYamlBytes), path);
+  const std::string file = InputPath(path);  // or the installed copy (common/locations.h)
+  return LoadYamlString(ReadInputFile(file, kMaxYamlBytes), file);
 }
 
 YAML::Node LoadYamlString(const std::string& text, const std::string& name) {

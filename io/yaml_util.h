@@ -22,7 +22,8 @@ inline constexpr std::size_t kMaxYamlBytes = std::size_t{16} << 20;
 inline constexpr std::int64_t kMaxYamlNodes = 1'000'000;
 
 /// Parses a YAML file holding one non-empty document without duplicate keys; throws
-/// ConfigError naming the file (and line on syntax errors).
+/// ConfigError naming the file (and line on syntax errors). A relative path missing
+/// from the working directory is read from the data folders (sb::InputPath).
 YAML::Node LoadYamlFile(const std::string& path);
 
 /// Parses YAML text like LoadYamlFile; `name` stands for the file in messages.

@@ -12,6 +12,8 @@ endfunction()
 
 sb_add_module_subdirs(common sim camera vision predict controller match codec io bench report net tools
                       fuzz)
+# The installed program (cmake --install into a temporary prefix).
+add_subdirectory(install)
 
 # The tree follows .clang-format.
 find_program(SB_CLANG_FORMAT clang-format)

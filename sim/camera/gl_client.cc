@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "common/companion.h"
+#include "common/locations.h"
 #include "sim/camera/scene_cache.h"
 
 extern char** environ;
@@ -139,13 +139,15 @@ std::string SceneHelperPath() {
     }
     return env;
   }
-  const std::string beside = BesideExecutable("soccerbench-scene");
-  if (Executable(beside)) return beside;
-  const std::string built = SB_SCENE_HELPER_BUILD_PATH;
-  if (Executable(built)) return built;
-  throw std::runtime_error("camera: the scene rasteriser soccerbench-scene is neither at " +
-                           (beside.empty() ? std::string("(no executable path)") : beside) +
-                           " nor at " + built + "; set SOCCERBENCH_SCENE_HELPER to its path");
+  // The order is common/locations.h's.
+  std::string tried;
+  for (const std::string& p : HelperCandidates("soccerbench-scene", SB_SCENE_HELPER_BUILD_PATH)) {
+    if (Executable(p)) return p;
+    tried += (tried.empty() ? "" : ", ") + p;
+  }
+  throw std::runtime_error("camera: the scene rasteriser soccerbench-scene is not at " +
+                           (tried.empty() ? std::string("(no executable path)") : tried) +
+                           "; set SOCCERBENCH_SCENE_HELPER to its path");
 }
 
 cv::Mat RasteriseInChild(const gl::Job& job) {

@@ -10,8 +10,8 @@
 
 namespace sb::camera::internal {
 
-/// The rasteriser program: $SOCCERBENCH_SCENE_HELPER when set, else
-/// soccerbench-scene beside the running executable, else the one this build made.
+/// The rasteriser program: $SOCCERBENCH_SCENE_HELPER when set, else soccerbench-scene
+/// where common/locations.h says (installed, beside the executable, this build's).
 /// std::runtime_error naming the places looked at when none is executable.
 std::string SceneHelperPath();
 

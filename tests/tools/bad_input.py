@@ -129,6 +129,8 @@ CASES = [
          "files: Path does not exist: {d}/none.jsonl"),
     # --- scenario files ---
     Case("scenario", "missing file", "scenario {d}/none.yaml", "none.yaml: no such file"),
+    Case("scenario", "neither a file nor a shipped scenario's name", "scenario no_such_scenario",
+         "no_such_scenario: no such file, nor scenarios/no_such_scenario.yaml in "),
     Case("scenario", "empty file", "scenario {d}/s.yaml", "s.yaml: empty document",
          files={"s.yaml": ""}),
     Case("scenario", "a directory", "scenario {d}/dir.yaml", "dir.yaml: is a directory",
