@@ -16,6 +16,7 @@ namespace {
 using Cli = clitest::CliFixture;
 using nlohmann::json;
 
+#if SB_WITH_OSMESA  // vision mode renders
 // The rate as the warning prints it ("6.9").
 std::string Percent(double rate) {
   char b[32];
@@ -23,7 +24,6 @@ std::string Percent(double rate) {
   return b;
 }
 
-#if SB_WITH_OSMESA  // vision mode renders
 TEST_F(Cli, TiltedCameraWarnsInStderrAndRecordAndStrictExitsThree) {
   const std::string cfg = Write("tilt.yaml", "camera: {tilt_deg: 10}\n");
   std::string out, err;
