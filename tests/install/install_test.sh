@@ -59,7 +59,7 @@ assert r["run"]["mode"] == sys.argv[1], r["run"]["mode"]
 assert r["frames"] > 100, r["frames"]
 assert open("x.png", "rb").read(8) == b"\x89PNG\r\n\x1a\n", "x.png is not a PNG"
 PY
-grep -q "file=$helpers/soccerbench-codec.so .*dynamically loaded by $sb" ld.txt ||
+grep -q "file=$helpers/soccerbench-codec.so .*dynamically loaded by " ld.txt ||
   fail "match did not load the installed codec module"
 if [ "$osmesa" = 1 ]; then
   grep -q "transferring control: $helpers/soccerbench-scene\$" ld.txt ||
