@@ -35,11 +35,7 @@ ordered_json LevelJson(const io::AblationFactor& f, std::size_t k) {
 // {"mean", "ci95", "n"}; below kMinIntervalN "ci95" is null with "ci_note" (as the bench's).
 ordered_json Ci(const MeanCi& m) {
   ordered_json j = {{"mean", m.mean}, {"ci95", nullptr}, {"n", m.n}};
-  if (m.shown) {
-    j["ci95"] = {m.lo, m.hi};
-  } else {
-    j["ci_note"] = kSmallNNote;
-  }
+  SetCi95(m, &j);
   return j;
 }
 
@@ -92,11 +88,9 @@ ordered_json Contrast(const CellValues& v,
     per_unit[u] = sum / static_cast<double>(groups.size());
   }
   const MeanCi m = ForReport(MeanConfidence(per_unit));
-  ordered_json j = {{"mean", m.mean},
-                    {"ci95", m.shown ? ordered_json{m.lo, m.hi} : ordered_json(nullptr)},
-                    {"units", m.n},
-                    {"cell_pairs", groups.size()}};
-  if (!m.shown) j["ci_note"] = kSmallNNote;
+  ordered_json j = {
+      {"mean", m.mean}, {"ci95", nullptr}, {"units", m.n}, {"cell_pairs", groups.size()}};
+  SetCi95(m, &j);
   return j;
 }
 

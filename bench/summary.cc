@@ -123,14 +123,18 @@ json ToJson(const BenchSummary& s) {
   return j;
 }
 
+void SetCi95(const MeanCi& m, json* j, bool round) {
+  if (m.shown) {
+    (*j)["ci95"] = round ? json{R(m.lo), R(m.hi)} : json{m.lo, m.hi};
+  } else {
+    (*j)["ci95"] = nullptr;
+    (*j)["ci_note"] = kSmallNNote;
+  }
+}
+
 json IntervalJson(const MeanCi& m, const char* method) {
   json j = {{"n", m.n}, {"mean", R(m.mean)}, {"sd", R(m.sd)}};
-  if (m.shown) {
-    j["ci95"] = {R(m.lo), R(m.hi)};
-  } else {
-    j["ci95"] = nullptr;
-    j["ci_note"] = kSmallNNote;
-  }
+  SetCi95(m, &j, true);
   j["ci_method"] = method;
   return j;
 }

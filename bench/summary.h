@@ -57,6 +57,11 @@ nlohmann::ordered_json ToJson(const BenchSummary& s);
 /// "ci95": null and "ci_note": "n too small" when !m.shown.
 nlohmann::ordered_json IntervalJson(const MeanCi& m, const char* method);
 
+/// Puts m's interval in `j`: "ci95": [lo, hi] (rounded to 1e-6 when `round`) or, below
+/// kMinIntervalN, null plus "ci_note": kSmallNNote. A "ci95" key already in `j` keeps
+/// its place. One form for the bench, ablate and sweep reports.
+void SetCi95(const MeanCi& m, nlohmann::ordered_json* j, bool round = false);
+
 /// "3.80 [3.43, 4.20]" (each number printed with printf's `num`), or "3.80 (n too small)".
 std::string IntervalText(const MeanCi& m, const char* num = "%.2f");
 

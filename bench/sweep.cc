@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "bench/summary.h"
+
 namespace sb::bench {
 
 SweepOptions ParseSweep(const std::string& spec, const BenchOptions& bench) {
@@ -113,11 +115,7 @@ nlohmann::ordered_json SweepJson(const SweepOptions& s, const std::vector<SweepP
                               {"points", nlohmann::ordered_json::array()}};
   const auto ci = [](const MeanCi& m) {
     nlohmann::ordered_json j = {{"mean", m.mean}, {"ci95", nullptr}};
-    if (m.shown) {
-      j["ci95"] = {m.lo, m.hi};
-    } else {
-      j["ci_note"] = kSmallNNote;
-    }
+    SetCi95(m, &j);
     return j;
   };
   for (const auto& p : points) {
